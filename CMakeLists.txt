@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(tmsarch VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Enumeration, valve placement and simulation of reconfigurable BEV thermal management architectures")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TMSARCH_WERROR "Treat compiler warnings as errors" OFF)
+option(TMSARCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TMSARCH_BUILD_UI "Build the Qt user interface and the GUI" ON)
+option(TMSARCH_BUILD_TESTS "Build the tests" ON)
+option(TMSARCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TMSARCH_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+include(cmake/EmbedFile.cmake)
+
+if(TMSARCH_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(core)
+if(TMSARCH_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(TMSARCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(packaging)

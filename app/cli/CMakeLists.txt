@@ -1,0 +1,21 @@
+# The subcommands live in a library so that tests call them in-process as
+# well as through the executable.
+add_library(tmsarch_cli_commands STATIC
+  Commands.h Commands.cpp
+  CommandLine.h CommandLine.cpp
+  ValidateCommand.cpp
+  ShowCommand.cpp
+)
+foreach(optional EnumerateCommand VerifyCommand SimulateCommand CycleCommand StudyCommand)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional}.cpp")
+    target_sources(tmsarch_cli_commands PRIVATE ${optional}.cpp)
+    string(TOUPPER ${optional} upper)
+    target_compile_definitions(tmsarch_cli_commands PUBLIC TMSARCH_HAVE_${upper})
+  endif()
+endforeach()
+target_include_directories(tmsarch_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(tmsarch_cli_commands PUBLIC tmsarch_core PRIVATE tmsarch_warnings)
+
+add_executable(tmsarch-cli main.cpp)
+target_link_libraries(tmsarch-cli PRIVATE tmsarch_cli_commands tmsarch_warnings)
+install(TARGETS tmsarch-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,59 @@
+#include "Commands.h"
+
+#include <iomanip>
+#include <ostream>
+
+namespace tmsarch::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"validate", "check a project file", validateCommand},
+      {"show", "list each mode's groups, driving pumps and idle components", showCommand},
+#ifdef TMSARCH_HAVE_ENUMERATECOMMAND
+      {"enumerate", "enumerate architectures that enable every mode", enumerateCommand},
+#endif
+#ifdef TMSARCH_HAVE_VERIFYCOMMAND
+      {"verify", "check architecture files against every mode", verifyCommand},
+#endif
+#ifdef TMSARCH_HAVE_SIMULATECOMMAND
+      {"simulate", "simulate an architecture in the project's scenarios", simulateCommand},
+#endif
+#ifdef TMSARCH_HAVE_CYCLECOMMAND
+      {"cycle", "print the statistics of a drive cycle file", cycleCommand},
+#endif
+#ifdef TMSARCH_HAVE_STUDYCOMMAND
+      {"study", "run the whole study and write its report", studyCommand},
+#endif
+  };
+  return list;
+}
+
+namespace {
+
+void printUsage(std::ostream& out) {
+  out << "usage: tmsarch-cli <command> [options]\n\n"
+         "Design tool for reconfigurable thermal management systems of battery electric vehicles.\n\n"
+         "commands:\n";
+  for (const auto& c : commands()) out << "  " << std::left << std::setw(12) << c.name << c.summary << "\n";
+  out << "\nRun 'tmsarch-cli <command> --help' for a command's options.\n";
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    printUsage(err);
+    return kExitBadInput;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printUsage(out);
+    return kExitOk;
+  }
+  for (const auto& c : commands())
+    if (args[0] == c.name) return c.run(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  err << "tmsarch-cli: unknown command \"" << args[0] << "\"\n";
+  printUsage(err);
+  return kExitBadInput;
+}
+
+}  // namespace tmsarch::cli

@@ -1,0 +1,12 @@
+# tmsarch_core: the engine, pure C++ (no Qt). One static library per pipeline
+# stage so that dependencies can only point downward:
+#   model -> enumerate -> valves -> plant -> verify -> sim -> study
+set(TMSARCH_CORE_STAGES model enumerate valves plant verify sim study)
+
+add_library(tmsarch_core INTERFACE)
+foreach(stage IN LISTS TMSARCH_CORE_STAGES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
+    add_subdirectory(${stage})
+    target_link_libraries(tmsarch_core INTERFACE tmsarch_${stage})
+  endif()
+endforeach()

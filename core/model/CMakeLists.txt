@@ -1,0 +1,17 @@
+add_library(tmsarch_model STATIC
+  Component.h
+  ComponentKinds.h ComponentKinds.cpp
+  Diagnostic.h Diagnostic.cpp
+  JsonReader.h JsonReader.cpp
+  Mode.h
+  ModeAnalysis.h ModeAnalysis.cpp
+  Project.h Project.cpp
+  ProjectFile.h ProjectFile.cpp
+  Scenario.h
+  SimulationParameters.h
+  StudySettings.h StudySettings.cpp
+  Architecture.h
+)
+tmsarch_embed_file(tmsarch_model "${PROJECT_SOURCE_DIR}/resources/default-project.json" defaultProjectJson)
+target_include_directories(tmsarch_model PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_link_libraries(tmsarch_model PUBLIC nlohmann_json::nlohmann_json PRIVATE tmsarch_warnings)

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/Component.h"
+#include "model/Mode.h"
+#include "model/Scenario.h"
+#include "model/SimulationParameters.h"
+#include "model/StudySettings.h"
+
+namespace tmsarch {
+
+// Everything a study needs, as the user states it. Value type: the GUI edits
+// a copy and hands an immutable snapshot to background work.
+struct Project {
+  static constexpr int kSchemaVersion = 1;
+
+  std::string name;
+  std::string description;
+  std::vector<Component> components;
+  // Component ids in the order used to pick a group's driving pump when
+  // several qualify (SPEC 1.2).
+  std::vector<std::string> pumpPriority;
+  std::vector<Mode> modes;
+  std::vector<Scenario> scenarios;
+  SimulationParameters parameters;
+  StudySettings study;
+
+  int componentIndex(std::string_view id) const;  // -1 when unknown
+  int modeIndex(int modeNumber) const;            // -1 when unknown
+  const Scenario* findScenario(std::string_view scenarioName) const;
+
+  bool operator==(const Project&) const = default;
+};
+
+}  // namespace tmsarch

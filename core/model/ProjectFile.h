@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "model/Diagnostic.h"
+#include "model/Project.h"
+
+namespace tmsarch {
+
+// The project file (SPEC 10): versioned JSON. Loading validates everything
+// (SPEC 11) and throws InputError with every problem located by JSON pointer.
+// `file` is only used to name the source in diagnostics.
+Project projectFromJson(const nlohmann::json& json, const std::string& file);
+Project parseProject(std::string_view text, const std::string& file);
+Project loadProject(const std::string& path);
+
+nlohmann::json projectToJson(const Project& project);
+// Canonical text: 2-space indentation, keys in schema order, trailing newline.
+// parse(serialize(p)) == p and serialize(parse(serialize(p))) is byte-identical.
+std::string serializeProject(const Project& project);
+// Atomic: writes a temporary file beside `path`, then renames it over.
+void saveProject(const Project& project, const std::string& path);
+
+// Semantic checks on an in-memory project (the GUI calls this while the user
+// edits); loading runs them too.
+std::vector<Diagnostic> validateProject(const Project& project, const std::string& file = {});
+
+// The embedded default project (SPEC 1, 7.8, 8): the paper's 13 modes and
+// 12 fixed tests plus the dynamic winter test.
+const Project& defaultProject();
+std::string_view defaultProjectText();
+
+}  // namespace tmsarch

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+
+namespace tmsarch {
+
+// A test case (SPEC 8). Fixed tests hold one mode; dynamic tests let the
+// supervisory controller pick modes (SPEC 7.6).
+struct Scenario {
+  enum class Kind { Fixed, Dynamic };
+
+  std::string name;  // "fixed-mode-3", "dynamic-winter"
+  Kind kind = Kind::Fixed;
+  int mode = 0;  // mode number held by a fixed test
+  std::string cycle =
+      "default";            // "default" (built-in stand-in) or a drive-cycle file path, repeated to fill duration_s
+  double duration_s = 600;  // simulated time; the cycle repeats if shorter
+  double ambient_C = 0;
+  double cabin0_C = 0;
+  double battery0_C = 0;
+  double drivetrain0_C = 0;
+  double cabinSetpoint_C = 20;
+  double solar_W = 0;
+  double weight = 1.0;  // weight in weighted scenario sums (markets)
+
+  bool operator==(const Scenario&) const = default;
+};
+
+}  // namespace tmsarch

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace tmsarch {
+
+// How ties between minimum augmentations are broken (SPEC 3.3).
+enum class BranchPolicy { First, Random, All };
+
+std::string_view policyName(BranchPolicy policy);
+std::optional<BranchPolicy> policyFromName(std::string_view name);
+
+struct StudySettings {
+  int sequences = 150;  // random mode sequences sampled (SPEC 3.4)
+  std::uint64_t seed = 1;
+  BranchPolicy policy = BranchPolicy::Random;
+  bool exhaustive = false;
+  std::int64_t maxStates = 1'000'000;  // exhaustive search state budget
+  double timeLimit_s = 600;            // exhaustive search time budget
+  int threads = 0;                     // 0 = all hardware threads
+  bool multiwayValves = true;          // also report 3-/4-way consolidation
+  bool operator==(const StudySettings&) const = default;
+};
+
+}  // namespace tmsarch

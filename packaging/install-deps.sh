@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every build, test and run dependency of tmsarch from Debian packages.
+# Idempotent and non-interactive: when everything is present it does nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config ccache clang libclang-rt-14-dev
+  qt6-base-dev qt6-svg-dev libqcustomplot-dev libgl-dev
+  libboost-graph-dev libsundials-dev libeigen3-dev
+  libgraphviz-dev libnauty2-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth imagemagick poppler-utils
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}" >&2
+  echo "install-deps: run as root (or with sudo) to install them" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
