@@ -1,7 +1,7 @@
 # tmsarch_core: the engine, pure C++ (no Qt). One static library per pipeline
 # stage so that dependencies can only point downward:
-#   model -> enumerate -> valves -> plant -> verify -> sim -> study
-set(TMSARCH_CORE_STAGES model enumerate valves plant verify sim study)
+#   model -> enumerate -> valves -> plant -> hydraulics -> verify -> sim -> study
+set(TMSARCH_CORE_STAGES model enumerate valves plant hydraulics verify sim study)
 
 add_library(tmsarch_core INTERFACE)
 foreach(stage IN LISTS TMSARCH_CORE_STAGES)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "model/Architecture.h"
+#include "model/Progress.h"
+#include "model/Project.h"
+
+namespace tmsarch {
+
+// Contract of the enumeration stage (SPEC 3). The implementation may add to
+// these structs; it must not change the meaning of existing fields.
+struct EnumerationOptions {
+  int sequences = 150;
+  std::uint64_t seed = 1;
+  BranchPolicy policy = BranchPolicy::Random;
+  bool exhaustive = false;
+  std::int64_t maxStates = 1'000'000;
+  double timeLimit_s = 600;
+  int threads = 0;  // 0 = hardware concurrency; results never depend on it
+};
+EnumerationOptions enumerationOptions(const StudySettings& settings);
+
+struct DiscoveryPoint {
+  std::int64_t explored = 0;  // sequences (sampling) or states (exhaustive)
+  std::int64_t unique = 0;
+};
+
+struct EnumerationResult {
+  // Unique reduced architectures, ids "arch-001"... in a deterministic order,
+  // each with origin and per-mode GroupRouting::lines filled; valves are not
+  // placed yet (placeValves does that).
+  std::vector<Architecture> architectures;
+  std::vector<DiscoveryPoint> discovery;
+  std::int64_t sequencesExplored = 0;
+  std::int64_t statesExplored = 0;
+  bool completed = true;  // false when a budget or cancellation stopped the search
+  double elapsed_s = 0;
+};
+
+// Throws InputError when a mode cannot be enabled (naming the mode and edge).
+EnumerationResult enumerateArchitectures(const Project& project, const EnumerationOptions& options,
+                                         const ProgressCallback& progress = {}, const CancelFlag* cancel = nullptr);
+
+}  // namespace tmsarch

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/Project.h"
+#include "plant/PlantNetwork.h"
+
+namespace tmsarch {
+
+// Contract of the hydraulic stage (SPEC 7.1): quasi-static flows of one mode.
+struct HydraulicSolution {
+  bool converged = false;
+  std::string error;                  // why not, when !converged
+  std::vector<double> flow_m3_per_s;  // per plant element, positive from -> to
+  std::vector<double> pressure_Pa;    // per plant node (gauge, reference node of each part = 0)
+  std::vector<double> pumpPower_W;    // per plant element (non-zero for active pumps)
+  int iterations = 0;
+};
+
+HydraulicSolution solveHydraulics(const Project& project, const PlantNetwork& plant, int modeIndex);
+
+}  // namespace tmsarch

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tmsarch {
+
+// A time-speed table, linearly interpolated (SPEC 7.4).
+struct DriveCycle {
+  std::string name;
+  std::vector<double> time_s;      // strictly increasing, starts at 0
+  std::vector<double> speed_mps;   // >= 0
+  bool standIn = false;            // true for the built-in stand-in for US06
+
+  double duration_s() const { return time_s.empty() ? 0 : time_s.back(); }
+  // Speed at time t; the cycle repeats past its end.
+  double speedAt(double t) const;
+  double accelerationAt(double t) const;
+};
+
+struct DriveCycleStats {
+  double duration_s = 0;
+  double distance_km = 0;
+  double meanSpeed_kmh = 0;  // distance over the duration
+  double maxSpeed_kmh = 0;
+  double maxAcceleration_mps2 = 0;
+  int stops = 0;  // stops inside the cycle (not counting the final stop)
+};
+
+// CSV (`time_s,speed_mph` or `time_s,speed_kmh`) or the EPA dynamometer text
+// format (two header lines, then tab-separated seconds and mph). Throws
+// InputError naming the file and the line.
+DriveCycle loadDriveCycle(const std::string& path);
+DriveCycle parseDriveCycle(const std::string& text, const std::string& file);
+// The shipped stand-in built to US06's published statistics.
+const DriveCycle& defaultDriveCycle();
+DriveCycleStats cycleStats(const DriveCycle& cycle);
+
+}  // namespace tmsarch
