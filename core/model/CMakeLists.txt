@@ -11,6 +11,9 @@ add_library(tmsarch_model STATIC
   SimulationParameters.h
   StudySettings.h StudySettings.cpp
   Architecture.h
+  ArchitectureFile.h ArchitectureFile.cpp
+  AtomicFile.h AtomicFile.cpp
+  Progress.h
 )
 tmsarch_embed_file(tmsarch_model "${PROJECT_SOURCE_DIR}/resources/default-project.json" defaultProjectJson)
 target_include_directories(tmsarch_model PUBLIC "${PROJECT_SOURCE_DIR}/core")

@@ -21,6 +21,8 @@ using ProgressCallback = std::function<void(const ProgressReport&)>;
 // Cooperative cancellation: long loops poll it and return promptly (SPEC 11:
 // cancelling is immediate and leaves files intact).
 using CancelFlag = std::atomic<bool>;
-inline bool cancelled(const CancelFlag* flag) { return flag && flag->load(std::memory_order_relaxed); }
+inline bool cancelled(const CancelFlag* flag) {
+  return flag && flag->load(std::memory_order_relaxed);
+}
 
 }  // namespace tmsarch

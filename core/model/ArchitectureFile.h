@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "model/Architecture.h"
+#include "model/Project.h"
+
+namespace tmsarch {
+
+// The architecture export (SPEC 10), format "tmsarch-architecture/1": the
+// reduced graph, per-mode groups with their preserved lines and closed
+// valves, and the complexity. Node ids are component ids for components and
+// "J<n>" (n = 1, 2, ... in node order) for junctions; line ids are the
+// indices into Architecture::lines.
+//
+// Loading checks structure only (references resolve, types are right); the
+// meaning (degrees, valves, isolation) is the verifier's business, so a
+// hand-broken file still loads and is then rejected with a reason.
+nlohmann::json architectureToJson(const Project& project, const Architecture& arch);
+std::string serializeArchitecture(const Project& project, const Architecture& arch);
+Architecture architectureFromJson(const Project& project, const nlohmann::json& json, const std::string& file);
+Architecture parseArchitecture(const Project& project, std::string_view text, const std::string& file);
+Architecture loadArchitecture(const Project& project, const std::string& path);
+// Atomic: write a temporary file beside `path`, then rename it over.
+void saveArchitecture(const Project& project, const Architecture& arch, const std::string& path);
+
+// "LCC" or "J3".
+std::string nodeId(const Project& project, const Architecture& arch, int node);
+
+}  // namespace tmsarch
