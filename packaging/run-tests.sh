@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The test job (what CI runs): installs what is missing, builds with warnings
+# as errors and runs every test, then builds the engine and command line
+# again under AddressSanitizer + UBSan and runs their tests.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$root/packaging/install-deps.sh"
+jobs=$(nproc 2>/dev/null || echo 2)
+export QT_QPA_PLATFORM=offscreen
+
+echo "== build (-Wall -Wextra -Werror) and test" >&2
+"$root/packaging/build.sh" build-ci -DTMSARCH_WERROR=ON -DTMSARCH_BUILD_BENCHMARKS=ON
+(cd "$root/build-ci" && ctest --output-on-failure -j"$jobs")
+
+# The sanitizer pass leaves out the Qt layers: Qt's own allocations at exit
+# would drown the project's reports, and the engine is where the arithmetic is.
+echo "== AddressSanitizer + UBSan build and test (core and command line)" >&2
+"$root/packaging/build.sh" build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMSARCH_SANITIZE=ON -DTMSARCH_WERROR=ON \
+  -DTMSARCH_BUILD_UI=OFF -DTMSARCH_BUILD_BENCHMARKS=OFF
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+(cd "$root/build-asan" && ctest --output-on-failure -j"$jobs")
