@@ -1,0 +1,15 @@
+add_library(tmsarch_study STATIC
+  Objective.h Objective.cpp
+  Pareto.h Pareto.cpp
+  ParallelFor.h ParallelFor.cpp
+  Study.h Study.cpp
+  StudyStages.h DefaultStudyStages.cpp
+  StudyMetrics.h StudyMetrics.cpp
+)
+target_link_libraries(tmsarch_study PUBLIC tmsarch_model Threads::Threads PRIVATE tmsarch_warnings)
+# The stages are tied together here; each links once its library exists.
+foreach(stage enumerate valves plant hydraulics verify sim)
+  if(TARGET tmsarch_${stage})
+    target_link_libraries(tmsarch_study PUBLIC tmsarch_${stage})
+  endif()
+endforeach()

@@ -1,0 +1,27 @@
+#include "plant/PlantBuilder.h"
+#include "sim/Simulator.h"
+#include "study/StudyStages.h"
+#include "valves/ValvePlacer.h"
+
+namespace tmsarch {
+
+StudyStages defaultStudyStages() {
+  StudyStages s;
+  s.enumerate = enumerateArchitectures;
+  s.placeValves = placeValves;
+  s.complexity = computeComplexity;
+  s.verify = verifyArchitecture;
+  s.buildPlant = buildPlant;
+  s.simulate = simulateScenario;
+  s.loadCycle = [](const std::string& path) { return path == "default" ? defaultDriveCycle() : loadDriveCycle(path); };
+  return s;
+}
+
+// Lives beside the real stages so that programs using only runStudyWith
+// (the pipeline tests) do not need them at link time.
+StudyResult runStudy(const Project& project, const StudyOptions& options, const StudyCallbacks& callbacks,
+                     const CancelFlag* cancel) {
+  return runStudyWith(defaultStudyStages(), project, options, callbacks, cancel);
+}
+
+}  // namespace tmsarch

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "enumerate/Enumerator.h"
+#include "model/Architecture.h"
+#include "model/Progress.h"
+#include "model/Project.h"
+#include "sim/ScenarioResult.h"
+#include "study/Objective.h"
+#include "verify/Verifier.h"
+
+namespace tmsarch {
+
+// What a caller may change about a study without editing the project.
+struct StudyOptions {
+  int threads = 0;                       // 0 = Project::study.threads, then all hardware threads
+  std::optional<std::string> cyclePath;  // replaces every scenario's cycle ("default" = built-in stand-in)
+  std::optional<int> sequences;          // overrides Project::study.sequences
+  std::optional<std::uint64_t> seed;     // overrides Project::study.seed
+  std::string projectDir;                // relative cycle paths are resolved against it
+};
+
+// One architecture through the whole pipeline.
+struct ArchitectureResult {
+  Architecture arch;                      // reduced graph with valves and complexity
+  VerificationReport verification;        // empty issues when it passed
+  bool verified = false;                  // false: not simulated (see verification / error)
+  std::string error;                      // a stage that threw (valve placement, plant building)
+  std::vector<ScenarioResult> scenarios;  // project scenario order; empty when not verified
+  // Performance objective (SPEC 9, Eq. 9; Objective.h says how scenarios
+  // enter it). Unset until every architecture is simulated, and for an
+  // architecture that was not verified or whose objective scenarios failed.
+  std::optional<double> objective;
+  ObjectiveTerms terms;  // E_j and t_heat,j behind the objective
+  bool pareto = false;   // on the front over (complexity factor, objective)
+};
+
+// Figures of the enumeration stage kept for the report (the architectures
+// themselves are in StudyResult::architectures).
+struct EnumerationSummary {
+  std::vector<DiscoveryPoint> discovery;
+  std::int64_t sequencesExplored = 0;
+  std::int64_t statesExplored = 0;
+  bool completed = true;
+  double elapsed_s = 0;
+};
+
+struct StageTiming {
+  std::string stage;  // "enumerate", "valves+verify", "simulate", "pareto"
+  double elapsed_s = 0;
+};
+
+struct StudyResult {
+  StudySettings settings;  // as run (overrides applied)
+  EnumerationSummary enumeration;
+  std::vector<ArchitectureResult> architectures;  // enumeration order
+  ObjectiveDefinition objective;                  // which scenarios entered Eq. 9 and the maxima
+  bool cancelled = false;                         // the run stopped early; the results are partial
+  int threads = 1;                                // worker threads used
+  std::vector<StageTiming> timings;
+};
+
+struct StudyCallbacks {
+  // Thread-safe: called from worker threads (stage, done, total, detail).
+  ProgressCallback progress;
+  // Called once per architecture when its last scenario finished (or when it
+  // failed verification), from a worker thread, never concurrently with
+  // itself. The objective and the Pareto flag are not known yet then; the
+  // final values are in StudyResult. A GUI marshals it to its own thread.
+  std::function<void(const ArchitectureResult&)> architectureDone;
+};
+
+// Enumerate -> place valves -> verify -> simulate every verified
+// architecture in every scenario -> objective -> Pareto front (SPEC 3-9).
+// Results are identical for any thread count. A failing scenario marks only
+// that architecture and scenario failed. Cancelling returns within 0.5 s
+// with `cancelled` set. Throws InputError for unusable input (a mode that
+// cannot be enabled, an invalid project).
+StudyResult runStudy(const Project& project, const StudyOptions& options = {}, const StudyCallbacks& callbacks = {},
+                     const CancelFlag* cancel = nullptr);
+
+}  // namespace tmsarch

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "enumerate/Enumerator.h"
+#include "model/Architecture.h"
+#include "model/Progress.h"
+#include "model/Project.h"
+#include "plant/PlantNetwork.h"
+#include "sim/DriveCycle.h"
+#include "sim/ScenarioResult.h"
+#include "study/Study.h"
+#include "verify/Verifier.h"
+
+namespace tmsarch {
+
+// The stages the study ties together, as replaceable functions: runStudy uses
+// the real ones; tests substitute stages that fail, stall or count calls to
+// check the pipeline's own guarantees (isolation, cancellation, ordering).
+struct StudyStages {
+  std::function<EnumerationResult(const Project&, const EnumerationOptions&, const ProgressCallback&,
+                                  const CancelFlag*)>
+      enumerate;
+  std::function<void(const Project&, Architecture&)> placeValves;
+  std::function<Complexity(const Project&, const Architecture&)> complexity;
+  std::function<VerificationReport(const Project&, const Architecture&)> verify;
+  std::function<PlantNetwork(const Project&, const Architecture&)> buildPlant;
+  std::function<ScenarioResult(const Project&, const Architecture&, const PlantNetwork&, const Scenario&,
+                               const DriveCycle&, const CancelFlag*)>
+      simulate;
+  // "default" is the built-in stand-in cycle; anything else a file path
+  // (already resolved against StudyOptions::projectDir). Throws InputError.
+  std::function<DriveCycle(const std::string&)> loadCycle;
+};
+
+// The real stages (DefaultStudyStages.cpp).
+StudyStages defaultStudyStages();
+
+StudyResult runStudyWith(const StudyStages& stages, const Project& project, const StudyOptions& options,
+                         const StudyCallbacks& callbacks, const CancelFlag* cancel);
+
+}  // namespace tmsarch
