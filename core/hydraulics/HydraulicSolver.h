@@ -16,8 +16,13 @@ struct HydraulicSolution {
   std::vector<double> pressure_Pa;    // per plant node (gauge, reference node of each part = 0)
   std::vector<double> pumpPower_W;    // per plant element (non-zero for active pumps)
   int iterations = 0;
+  std::vector<int> partOfNode;   // connected part of each node over the open elements
+  std::vector<bool> partDriven;  // per part: holds an active pump (else it has zero flow)
 };
 
+// modeIndex indexes plant.modes (the builder keeps them in project mode
+// order). Newton on node pressures with a backtracking line search, started
+// from zero pressure; parts without an active pump get zero flow.
 HydraulicSolution solveHydraulics(const Project& project, const PlantNetwork& plant, int modeIndex);
 
 }  // namespace tmsarch
