@@ -7,6 +7,9 @@ add_library(tmsarch_model STATIC
   ModeAnalysis.h ModeAnalysis.cpp
   Project.h Project.cpp
   ProjectFile.h ProjectFile.cpp
+  ProjectReader.cpp ProjectWriter.cpp
+  ProjectSchema.h
+  ProjectValidator.h ProjectValidator.cpp
   Scenario.h
   SimulationParameters.h
   StudySettings.h StudySettings.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "model/Project.h"
 
@@ -33,6 +35,9 @@ int pumpRank(const Project& project, int component) {
 
 ModeAnalysis analyzeMode(const Project& project, int modeIndex, std::vector<Diagnostic>* problems,
                          const std::string& file) {
+  if (modeIndex < 0 || modeIndex >= static_cast<int>(project.modes.size()))
+    throw std::out_of_range("analyzeMode: mode index " + std::to_string(modeIndex) + " of " +
+                            std::to_string(project.modes.size()) + " modes");
   const Mode& mode = project.modes[modeIndex];
   const int n = static_cast<int>(project.components.size());
   const std::string modePointer = "/modes/" + std::to_string(modeIndex);

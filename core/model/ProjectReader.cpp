@@ -1,0 +1,371 @@
+// JSON -> Project. Reading checks the shape of the file (types, keys, names
+// of enumerations, references to components); the meaning of the values is
+// checked afterwards by ProjectValidator, which also serves in-memory edits.
+
+#include <climits>
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "model/ComponentKinds.h"
+#include "model/JsonReader.h"
+#include "model/ProjectFile.h"
+#include "model/ProjectSchema.h"
+#include "model/ProjectValidator.h"
+
+namespace tmsarch {
+namespace {
+
+using namespace schema;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <typename E, std::size_t N>
+E readEnum(JsonReader& r, const nlohmann::json& obj, const std::string& ptr, const char* key,
+           const EnumName (&table)[N], E fallback, bool required = true) {
+  auto s = r.string(obj, ptr, key, required);
+  if (!s) return fallback;
+  for (const auto& e : table)
+    if (*s == e.name) return static_cast<E>(e.value);
+  std::vector<std::string> names;
+  std::string allowed;
+  for (const auto& e : table) {
+    names.emplace_back(e.name);
+    allowed += std::string(allowed.empty() ? "" : ", ") + e.name;
+  }
+  std::string guess = JsonReader::closestMatch(*s, names);
+  r.error(ptr + "/" + key, "unknown value \"" + JsonReader::printable(*s) + "\"",
+          (guess.empty() ? "" : "did you mean \"" + guess + "\"? ") + "use one of: " + allowed);
+  return fallback;
+}
+
+// Numbers are taken as written when they are finite; their physical range is
+// the validator's business.
+std::optional<double> readNumber(JsonReader& r, const nlohmann::json& obj, const std::string& ptr, const char* key,
+                                 bool required) {
+  return r.number(obj, ptr, key, required, -kInf, kInf);
+}
+
+std::optional<int> readInt(JsonReader& r, const nlohmann::json& obj, const std::string& ptr, const char* key,
+                           bool required) {
+  auto v = r.integer(obj, ptr, key, required, INT_MIN, INT_MAX);
+  if (!v) return std::nullopt;
+  return static_cast<int>(*v);
+}
+
+template <typename S, std::size_t N>
+void readFields(JsonReader& r, const nlohmann::json& obj, const std::string& ptr, const Field<S> (&fields)[N], S& out,
+                std::initializer_list<const char*> extraKeys = {}) {
+  std::vector<std::string> known;
+  for (const auto& f : fields) known.push_back(f.key);
+  for (const char* k : extraKeys) known.push_back(k);
+  r.checkKeys(obj, ptr, known);
+  for (const auto& f : fields)
+    if (auto v = readNumber(r, obj, ptr, f.key, f.required)) out.*f.member = *v;
+}
+
+Band readBand(JsonReader& r, const nlohmann::json& obj, const std::string& ptr, const char* key) {
+  Band band;
+  auto it = obj.find(key);
+  if (it == obj.end()) return band;
+  const std::string p = ptr + "/" + key;
+  if (!it->is_object()) {
+    r.error(p, "expected an object {\"min\": ..., \"max\": ...}, not " + std::string(it->type_name()),
+            "give the band's bounds in degC; omit a side to leave it open");
+    return band;
+  }
+  r.checkKeys(*it, p, {"min", "max"});
+  if (auto v = readNumber(r, *it, p, "min", false)) band.lo = *v;
+  if (auto v = readNumber(r, *it, p, "max", false)) band.hi = *v;
+  return band;
+}
+
+std::string kindList() {
+  std::string kinds;
+  for (auto k : allKinds()) kinds += std::string(kinds.empty() ? "" : ", ") + std::string(kindName(k));
+  return kinds;
+}
+
+Component readComponent(JsonReader& r, const nlohmann::json& c, const std::string& ptr) {
+  Component comp;
+  r.checkKeys(c, ptr, {"id", "name", "kind", "pump", "params"});
+  comp.id = r.string(c, ptr, "id", true).value_or("");
+  comp.name = r.string(c, ptr, "name", false).value_or("");
+  bool kindKnown = false;
+  if (auto kind = r.string(c, ptr, "kind", true)) {
+    if (auto k = kindFromName(*kind)) {
+      comp.kind = *k;
+      kindKnown = true;
+    } else {
+      r.error(ptr + "/kind", "unknown component kind \"" + JsonReader::printable(*kind) + "\"",
+              "use one of: " + kindList());
+    }
+  }
+  if (auto it = c.find("pump"); it != c.end()) {
+    const std::string pp = ptr + "/pump";
+    if (!it->is_object()) {
+      r.error(pp, "expected a pump object, not " + std::string(it->type_name()),
+              "write {\"side\": \"inlet\"} or {\"side\": \"outlet\"}");
+    } else {
+      PumpSpec pump;
+      readFields(r, *it, pp, kPumpFields, pump, {"side"});
+      if (auto side = r.string(*it, pp, "side", true)) {
+        if (auto s = pumpSideFromName(*side))
+          pump.side = *s;
+        else
+          r.error(pp + "/side", "unknown pump side \"" + JsonReader::printable(*side) + "\"",
+                  "use \"inlet\" or \"outlet\"");
+      }
+      comp.pump = pump;
+    }
+  }
+  if (auto it = c.find("params"); it != c.end()) {
+    const std::string pp = ptr + "/params";
+    if (!it->is_object()) {
+      r.error(pp, "expected an object of named parameters, not " + std::string(it->type_name()),
+              "write {\"name_unit\": value, ...}");
+    } else if (kindKnown) {  // without a kind, the parameter names cannot be judged
+      std::vector<std::string> names;
+      for (const auto& s : kindParameters(comp.kind)) names.emplace_back(s.name);
+      for (const auto& [key, value] : it->items()) {
+        if (!findKindParameter(comp.kind, key)) {
+          std::string guess = JsonReader::closestMatch(key, names);
+          std::string all;
+          for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+          r.error(pp + "/" + JsonReader::escapePointer(key),
+                  "a " + std::string(kindName(comp.kind)) + " has no parameter \"" + JsonReader::printable(key) + "\"",
+                  (guess.empty() ? "" : "did you mean \"" + guess + "\"? ") + "use one of: " + all);
+          continue;
+        }
+        if (auto v = readNumber(r, *it, pp, key.c_str(), true)) comp.params[key] = *v;
+      }
+    }
+  }
+  return comp;
+}
+
+void readComponents(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* arr = r.array(root, "", "components", true);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string ptr = "/components/" + std::to_string(i);
+    const auto& c = (*arr)[i];
+    if (!c.is_object()) {
+      r.error(ptr, "expected a component object, not " + std::string(c.type_name()),
+              "write {\"id\": ..., \"kind\": ...}");
+      p.components.emplace_back();  // keeps later indices equal to the file's
+      continue;
+    }
+    p.components.push_back(readComponent(r, c, ptr));
+  }
+}
+
+int readComponentRef(JsonReader& r, const Project& p, const nlohmann::json& obj, const std::string& ptr,
+                     const char* key) {
+  auto id = r.string(obj, ptr, key, true);
+  if (!id) return -1;
+  int idx = id->empty() ? -1 : p.componentIndex(*id);
+  if (idx < 0) {
+    std::vector<std::string> ids;
+    std::string list;
+    for (const auto& c : p.components)
+      if (!c.id.empty()) {
+        ids.push_back(c.id);
+        list += (list.empty() ? "" : ", ") + c.id;
+      }
+    std::string guess = JsonReader::closestMatch(*id, ids);
+    r.error(ptr + "/" + key, "unknown component \"" + JsonReader::printable(*id) + "\"",
+            (guess.empty() ? "" : "did you mean \"" + guess + "\"? ") + "use a component of the library (" + list +
+                ") or add it to /components");
+  }
+  return idx;
+}
+
+ModeConditions readConditions(JsonReader& r, const nlohmann::json& cj, const std::string& cp) {
+  r.checkKeys(cj, cp,
+              {"season", "vehicle", "ambient_C", "cabin", "cabin_action", "battery_C", "battery_action", "drivetrain_C",
+               "drivetrain_action"});
+  ModeConditions k;
+  k.season = readEnum(r, cj, cp, "season", kSeasons, Season::Winter);
+  k.vehicle = readEnum(r, cj, cp, "vehicle", kVehicleStates,
+                       k.season == Season::Charging ? VehicleState::Charging : VehicleState::Driving, false);
+  k.ambient_C = readBand(r, cj, cp, "ambient_C");
+  k.cabin = readEnum(r, cj, cp, "cabin", kCabinNeeds, CabinNeed::Off);
+  k.cabinAction = readEnum(r, cj, cp, "cabin_action", kActions, ThermalAction::Neutral, false);
+  k.battery_C = readBand(r, cj, cp, "battery_C");
+  k.batteryAction = readEnum(r, cj, cp, "battery_action", kActions, ThermalAction::Neutral, false);
+  k.drivetrain_C = readBand(r, cj, cp, "drivetrain_C");
+  k.drivetrainAction = readEnum(r, cj, cp, "drivetrain_action", kActions, ThermalAction::Neutral, false);
+  return k;
+}
+
+Mode readMode(JsonReader& r, const Project& p, const nlohmann::json& m, const std::string& ptr) {
+  Mode mode;
+  r.checkKeys(m, ptr, {"number", "name", "conditions", "edges"});
+  if (auto v = readInt(r, m, ptr, "number", true)) mode.number = *v;
+  mode.name = r.string(m, ptr, "name", false).value_or("");
+  if (const auto* cj = r.object(m, ptr, "conditions", true))
+    mode.conditions = readConditions(r, *cj, ptr + "/conditions");
+  if (const auto* ej = r.array(m, ptr, "edges", true)) {
+    for (std::size_t e = 0; e < ej->size(); ++e) {
+      const std::string ep = ptr + "/edges/" + std::to_string(e);
+      const auto& ed = (*ej)[e];
+      if (!ed.is_object()) {
+        r.error(ep, "expected a heat transfer {\"from\": A, \"to\": B}, not " + std::string(ed.type_name()),
+                "write the edge as an object");
+        mode.edges.push_back({-1, -1});  // keeps edge numbering for later pointers
+        continue;
+      }
+      r.checkKeys(ed, ep, {"from", "to"});
+      int from = readComponentRef(r, p, ed, ep, "from");
+      int to = readComponentRef(r, p, ed, ep, "to");
+      mode.edges.push_back({from, to});
+    }
+  }
+  return mode;
+}
+
+void readModes(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* arr = r.array(root, "", "modes", true);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string ptr = "/modes/" + std::to_string(i);
+    const auto& m = (*arr)[i];
+    if (!m.is_object()) {
+      r.error(ptr, "expected a mode object, not " + std::string(m.type_name()),
+              "write {\"number\": ..., \"conditions\": {...}, \"edges\": [...]}");
+      p.modes.emplace_back();
+      continue;
+    }
+    p.modes.push_back(readMode(r, p, m, ptr));
+  }
+}
+
+Scenario readScenario(JsonReader& r, const nlohmann::json& s, const std::string& ptr) {
+  std::vector<std::string> known{"name", "kind", "mode", "cycle"};
+  for (const auto& f : kScenarioFields) known.push_back(f.key);
+  r.checkKeys(s, ptr, known);
+  Scenario sc;
+  sc.name = r.string(s, ptr, "name", true).value_or("");
+  sc.kind = readEnum(r, s, ptr, "kind", kScenarioKinds, Scenario::Kind::Fixed);
+  if (sc.kind == Scenario::Kind::Fixed) {
+    if (auto v = readInt(r, s, ptr, "mode", true)) sc.mode = *v;
+  } else if (s.contains("mode")) {
+    r.error(ptr + "/mode", "a dynamic scenario picks its modes itself", "remove \"mode\" or make the scenario fixed");
+  }
+  sc.cycle = r.string(s, ptr, "cycle", false).value_or("default");
+  for (const auto& f : kScenarioFields)
+    if (auto v = readNumber(r, s, ptr, f.key, f.required)) sc.*f.member = *v;
+  return sc;
+}
+
+void readScenarios(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* arr = r.array(root, "", "scenarios", true);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string ptr = "/scenarios/" + std::to_string(i);
+    const auto& s = (*arr)[i];
+    if (!s.is_object()) {
+      r.error(ptr, "expected a scenario object, not " + std::string(s.type_name()),
+              "write {\"name\": ..., \"kind\": ...}");
+      p.scenarios.emplace_back();
+      continue;
+    }
+    p.scenarios.push_back(readScenario(r, s, ptr));
+  }
+}
+
+void readParameters(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* pj = r.object(root, "", "parameters", false);
+  if (!pj) return;
+  const std::string ptr = "/parameters";
+  r.checkKeys(*pj, ptr, {"vehicle", "coolant", "lines", "losses", "heat_pump", "control", "solver"});
+  auto& sp = p.parameters;
+  if (const auto* o = r.object(*pj, ptr, "vehicle", false))
+    readFields(r, *o, ptr + "/vehicle", kVehicleFields, sp.vehicle);
+  if (const auto* o = r.object(*pj, ptr, "coolant", false))
+    readFields(r, *o, ptr + "/coolant", kCoolantFields, sp.coolant);
+  if (const auto* o = r.object(*pj, ptr, "lines", false)) {
+    readFields(r, *o, ptr + "/lines", kLineFields, sp.lines, {"cells"});
+    if (auto v = readInt(r, *o, ptr + "/lines", "cells", false)) sp.lines.cells = *v;
+  }
+  if (const auto* o = r.object(*pj, ptr, "losses", false)) readFields(r, *o, ptr + "/losses", kLossFields, sp.losses);
+  if (const auto* o = r.object(*pj, ptr, "heat_pump", false))
+    readFields(r, *o, ptr + "/heat_pump", kHeatPumpFields, sp.heatPump);
+  if (const auto* o = r.object(*pj, ptr, "control", false))
+    readFields(r, *o, ptr + "/control", kControlFields, sp.control);
+  if (const auto* o = r.object(*pj, ptr, "solver", false)) readFields(r, *o, ptr + "/solver", kSolverFields, sp);
+}
+
+void readStudy(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* sj = r.object(root, "", "study", false);
+  if (!sj) return;
+  const std::string ptr = "/study";
+  auto& s = p.study;
+  readFields(r, *sj, ptr, kStudyFields, s,
+             {"sequences", "seed", "policy", "exhaustive", "max_states", "threads", "multiway_valves"});
+  if (auto v = readInt(r, *sj, ptr, "sequences", false)) s.sequences = *v;
+  if (auto v = r.unsignedInteger(*sj, ptr, "seed", false)) s.seed = *v;
+  s.policy = readEnum(r, *sj, ptr, "policy", kPolicies, s.policy, false);
+  if (auto v = r.boolean(*sj, ptr, "exhaustive", false)) s.exhaustive = *v;
+  if (auto v = r.integer(*sj, ptr, "max_states", false, INT64_MIN, INT64_MAX)) s.maxStates = *v;
+  if (auto v = readInt(r, *sj, ptr, "threads", false)) s.threads = *v;
+  if (auto v = r.boolean(*sj, ptr, "multiway_valves", false)) s.multiwayValves = *v;
+}
+
+void readPumpPriority(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* arr = r.array(root, "", "pump_priority", false);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const auto& v = (*arr)[i];
+    if (!v.is_string()) {
+      r.error("/pump_priority/" + std::to_string(i), "expected a component id, not " + std::string(v.type_name()),
+              "list pumped component ids as strings, highest priority first");
+      p.pumpPriority.emplace_back();
+      continue;
+    }
+    p.pumpPriority.push_back(v.get<std::string>());
+  }
+}
+
+}  // namespace
+
+Project projectFromJson(const nlohmann::json& root, const std::string& file) {
+  JsonReader r(file);
+  Project p;
+  if (!root.is_object()) {
+    r.error("", std::string("a project file is a JSON object, not ") + root.type_name(),
+            "start the file with { \"format\": \"tmsarch-project\", ... }");
+    throw InputError(r.diagnostics());
+  }
+  r.checkKeys(root, "",
+              {"format", "schema_version", "name", "description", "components", "pump_priority", "modes", "scenarios",
+               "parameters", "study"});
+  auto format = r.string(root, "", "format", true);
+  if (format && *format != kFormat) {
+    r.error("/format", "not a tmsarch project (format \"" + JsonReader::printable(*format) + "\")",
+            std::string("a project file has \"format\": \"") + kFormat +
+                "\"; architecture files are read by tmsarch-cli verify");
+    throw InputError(r.diagnostics());  // another kind of file: its contents would only produce noise
+  }
+  if (auto v = r.integer(root, "", "schema_version", true, INT64_MIN, INT64_MAX); v && *v != Project::kSchemaVersion) {
+    r.error("/schema_version", "schema version " + std::to_string(*v) + " is not supported",
+            "this version of tmsarch reads schema version " + std::to_string(Project::kSchemaVersion) +
+                (*v > Project::kSchemaVersion ? "; the file was written by a newer tmsarch" : ""));
+    throw InputError(r.diagnostics());
+  }
+  p.name = r.string(root, "", "name", false).value_or("");
+  p.description = r.string(root, "", "description", false).value_or("");
+  readComponents(r, root, p);
+  readPumpPriority(r, root, p);
+  readModes(r, root, p);
+  readScenarios(r, root, p);
+  readParameters(r, root, p);
+  readStudy(r, root, p);
+  std::vector<Diagnostic> all = r.diagnostics();
+  for (auto& d : ProjectValidator(p, file, &r.diagnostics()).run()) all.push_back(std::move(d));
+  if (!all.empty()) throw InputError(std::move(all));
+  return p;
+}
+
+}  // namespace tmsarch

@@ -1,0 +1,138 @@
+#pragma once
+
+// The project file's vocabulary, shared by the reader, the writer and the
+// validator so that names and physical ranges cannot drift apart. Internal
+// to the model library.
+
+#include <cstddef>
+#include <limits>
+
+#include "model/Component.h"
+#include "model/Mode.h"
+#include "model/Scenario.h"
+#include "model/SimulationParameters.h"
+#include "model/StudySettings.h"
+
+namespace tmsarch::schema {
+
+inline constexpr const char* kFormat = "tmsarch-project";
+
+struct EnumName {
+  int value;
+  const char* name;
+};
+
+inline constexpr EnumName kSeasons[] = {
+    {int(Season::Winter), "winter"}, {int(Season::Summer), "summer"}, {int(Season::Charging), "charging"}};
+inline constexpr EnumName kVehicleStates[] = {{int(VehicleState::Driving), "driving"},
+                                              {int(VehicleState::Charging), "charging"}};
+inline constexpr EnumName kCabinNeeds[] = {
+    {int(CabinNeed::Heat), "heat"}, {int(CabinNeed::Cool), "cool"}, {int(CabinNeed::Off), "off"}};
+inline constexpr EnumName kActions[] = {
+    {int(ThermalAction::HeatActive), "heat-active"}, {int(ThermalAction::HeatPassive), "heat-passive"},
+    {int(ThermalAction::CoolActive), "cool-active"}, {int(ThermalAction::CoolPassive), "cool-passive"},
+    {int(ThermalAction::Neutral), "neutral"},        {int(ThermalAction::Off), "off"}};
+inline constexpr EnumName kScenarioKinds[] = {{int(Scenario::Kind::Fixed), "fixed"},
+                                              {int(Scenario::Kind::Dynamic), "dynamic"}};
+inline constexpr EnumName kPolicies[] = {
+    {int(BranchPolicy::First), "first"}, {int(BranchPolicy::Random), "random"}, {int(BranchPolicy::All), "all"}};
+
+template <std::size_t N>
+const char* nameOf(const EnumName (&table)[N], int value) {
+  for (const auto& e : table)
+    if (e.value == value) return e.name;
+  return "?";
+}
+
+// One scalar of a struct with its key in the file and the inclusive range a
+// physical value must lie in.
+template <typename S>
+struct Field {
+  const char* key;
+  double S::*member;
+  double min;
+  double max;
+  bool required = false;
+};
+
+inline constexpr Field<VehicleParameters> kVehicleFields[] = {
+    {"mass_kg", &VehicleParameters::mass_kg, 1, 1e6},
+    {"drag_coefficient", &VehicleParameters::drag_coefficient, 0, 5},
+    {"frontal_area_m2", &VehicleParameters::frontal_area_m2, 0, 100},
+    {"rolling_resistance", &VehicleParameters::rolling_resistance, 0, 1},
+    {"drivetrain_efficiency", &VehicleParameters::drivetrain_efficiency, 0.01, 1},
+    {"regen_share", &VehicleParameters::regen_share, 0, 1},
+    {"aux_load_W", &VehicleParameters::aux_load_W, 0, 1e6},
+    {"air_density_kg_per_m3", &VehicleParameters::air_density_kg_per_m3, 0.1, 10},
+};
+inline constexpr Field<CoolantParameters> kCoolantFields[] = {
+    {"density_kg_per_m3", &CoolantParameters::density_kg_per_m3, 1, 1e5},
+    {"cp_J_per_kgK", &CoolantParameters::cp_J_per_kgK, 1, 1e5},
+};
+inline constexpr Field<LineParameters> kLineFields[] = {
+    {"bore_mm", &LineParameters::bore_mm, 1, 1000},
+    {"length_m", &LineParameters::length_m, 1e-3, 1000},
+    {"loss_ua_W_per_K", &LineParameters::loss_ua_W_per_K, 0, 1e4},
+    {"friction_factor", &LineParameters::friction_factor, 0, 1},
+};
+inline constexpr int kMinLineCells = 1;
+inline constexpr int kMaxLineCells = 100;
+inline constexpr Field<LossCoefficients> kLossFields[] = {
+    {"t_junction", &LossCoefficients::t_junction, 0, 1e3},
+    {"cross_junction", &LossCoefficients::cross_junction, 0, 1e3},
+    {"open_valve", &LossCoefficients::open_valve, 0, 1e3},
+    {"laminar_kPa_per_Lpm", &LossCoefficients::laminar_kPa_per_Lpm, 1e-9, 1e3},
+    {"dead_leg_W_per_K", &LossCoefficients::dead_leg_W_per_K, 0, 1e4},
+};
+inline constexpr Field<HeatPumpParameters> kHeatPumpFields[] = {
+    {"max_power_W", &HeatPumpParameters::max_power_W, 0, 1e6},
+    {"second_law_efficiency", &HeatPumpParameters::second_law_efficiency, 0.01, 1},
+    {"condenser_approach_K", &HeatPumpParameters::condenser_approach_K, 0, 100},
+    {"evaporator_approach_K", &HeatPumpParameters::evaporator_approach_K, 0, 100},
+    {"max_cop", &HeatPumpParameters::max_cop, 1, 100},
+};
+inline constexpr Field<ControlParameters> kControlFields[] = {
+    {"cabin_kp_per_K", &ControlParameters::cabin_kp_per_K, 0, 100},
+    {"cabin_ti_s", &ControlParameters::cabin_ti_s, 1e-3, 1e6},
+    {"charge_kp_per_K", &ControlParameters::charge_kp_per_K, 0, 100},
+    {"charge_ti_s", &ControlParameters::charge_ti_s, 1e-3, 1e6},
+    {"charge_supply_C", &ControlParameters::charge_supply_C, -50, 120},
+    {"sample_s", &ControlParameters::sample_s, 1e-3, 3600},
+    {"hysteresis_K", &ControlParameters::hysteresis_K, 0, 100},
+    {"min_dwell_s", &ControlParameters::min_dwell_s, 0, 1e6},
+};
+inline constexpr Field<SimulationParameters> kSolverFields[] = {
+    {"relative_tolerance", &SimulationParameters::relative_tolerance, 1e-12, 0.1},
+    {"absolute_tolerance_K", &SimulationParameters::absolute_tolerance_K, 1e-12, 10},
+};
+inline constexpr Field<PumpSpec> kPumpFields[] = {
+    {"head_kPa", &PumpSpec::head_kPa, 1e-3, 1e4},
+    {"max_flow_Lpm", &PumpSpec::max_flow_Lpm, 1e-3, 1e4},
+    {"efficiency", &PumpSpec::efficiency, 1e-3, 1},
+};
+// Temperatures of a test: from an arctic cold soak to a desert heat soak
+// (the drivetrain may start hot after a tow).
+inline constexpr Field<Scenario> kScenarioFields[] = {
+    {"duration_s", &Scenario::duration_s, 1, 1e7, true},
+    {"ambient_C", &Scenario::ambient_C, -60, 70, true},
+    {"cabin0_C", &Scenario::cabin0_C, -60, 90, true},
+    {"battery0_C", &Scenario::battery0_C, -60, 90, true},
+    {"drivetrain0_C", &Scenario::drivetrain0_C, -60, 200, true},
+    {"cabin_setpoint_C", &Scenario::cabinSetpoint_C, 0, 40},
+    {"solar_W", &Scenario::solar_W, 0, 1e4},
+    {"weight", &Scenario::weight, 0, 1e6},
+};
+inline constexpr Field<StudySettings> kStudyFields[] = {
+    {"time_limit_s", &StudySettings::timeLimit_s, 0, 1e7},
+};
+
+// Mode condition bands (degC).
+inline constexpr double kBandMin_C = -273.15;
+inline constexpr double kBandMax_C = 1000;
+
+inline constexpr int kMaxModeNumber = 1000000;
+inline constexpr int kMaxSequences = 100000000;
+inline constexpr int kMaxThreads = 1024;
+inline constexpr std::size_t kMaxIdLength = 32;
+
+}  // namespace tmsarch::schema

@@ -1,0 +1,467 @@
+#include "model/ProjectValidator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "model/ComponentKinds.h"
+#include "model/JsonReader.h"
+#include "model/ModeAnalysis.h"
+#include "model/ProjectFile.h"
+#include "model/ProjectSchema.h"
+
+namespace tmsarch {
+namespace {
+
+using namespace schema;
+
+std::string num(double v) {
+  return JsonReader::formatNumber(v);
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0 && s[prefix.size()] == '/';
+}
+
+bool isHeatAction(ThermalAction a) {
+  return a == ThermalAction::HeatActive || a == ThermalAction::HeatPassive;
+}
+bool isCoolAction(ThermalAction a) {
+  return a == ThermalAction::CoolActive || a == ThermalAction::CoolPassive;
+}
+
+std::string bandText(const Band& b) {
+  if (std::isfinite(b.lo) && std::isfinite(b.hi)) return num(b.lo) + " to " + num(b.hi);
+  if (std::isfinite(b.lo)) return "above " + num(b.lo);
+  if (std::isfinite(b.hi)) return "below " + num(b.hi);
+  return "any";
+}
+
+// Two bands share more than a boundary point (or are the same band).
+bool bandsOverlap(const Band& a, const Band& b) {
+  return a == b || std::max(a.lo, b.lo) < std::min(a.hi, b.hi);
+}
+
+Band intersection(const Band& a, const Band& b) {
+  return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
+}
+
+std::set<std::pair<int, int>> edgeSet(const Mode& m) {
+  std::set<std::pair<int, int>> s;
+  for (const auto& e : m.edges) s.insert({e.from, e.to});
+  return s;
+}
+
+bool validIdCharacter(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+}
+
+// Junction node ids in architecture files are "J<n>" (ArchitectureFile.h).
+bool looksLikeJunctionId(const std::string& id) {
+  return id.size() >= 2 && id[0] == 'J' &&
+         std::all_of(id.begin() + 1, id.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
+ProjectValidator::ProjectValidator(const Project& project, std::string file,
+                                   const std::vector<Diagnostic>* readProblems)
+    : project_(project), file_(std::move(file)), readProblems_(readProblems) {}
+
+std::vector<Diagnostic> ProjectValidator::run() {
+  out_.clear();
+  checkComponents();
+  checkPumpPriority();
+  checkModes();
+  checkModePairs();
+  checkScenarios();
+  checkParameters();
+  checkStudy();
+  return std::move(out_);
+}
+
+bool ProjectValidator::trusted(const std::string& pointer) const {
+  if (!readProblems_) return true;
+  for (const auto& d : *readProblems_) {
+    const std::string& w = d.where;
+    if (w == pointer || startsWith(w, pointer)) return false;  // the reader found this or something inside
+    if (w != "/" && startsWith(pointer, w)) return false;      // the reader found its container broken
+  }
+  return true;
+}
+
+void ProjectValidator::report(const std::string& pointer, std::string message, std::string fix) {
+  if (trusted(pointer)) out_.push_back({file_, pointer, std::move(message), std::move(fix)});
+}
+
+void ProjectValidator::checkRange(const std::string& pointer, const char* key, double value, double min, double max) {
+  const std::string p = pointer + "/" + JsonReader::escapePointer(key);
+  const std::string q = std::string("\"") + key + "\"";
+  const std::string fix = "use a value between " + num(min) + " and " + num(max);
+  if (std::isnan(value))
+    report(p, q + " is NaN (not a number)", fix);
+  else if (std::isinf(value))
+    report(p, q + " is infinite", fix);
+  else if (value < 0 && min >= 0)
+    report(p, q + " = " + num(value) + " is negative", fix);
+  else if (value < min || value > max)
+    report(p, q + " = " + num(value) + " is out of range", fix);
+}
+
+// ---- components ------------------------------------------------------------------
+
+void ProjectValidator::checkComponents() {
+  if (project_.components.empty())
+    report("/components", "the project has no components",
+           "add the coolant-side devices of the vehicle to /components");
+  for (std::size_t i = 0; i < project_.components.size(); ++i) checkComponent(i);
+}
+
+void ProjectValidator::checkComponent(std::size_t i) {
+  const Component& c = project_.components[i];
+  const std::string ptr = "/components/" + std::to_string(i);
+  if (c.id.empty()) {
+    report(ptr + "/id", "empty component id", "give the component a short id such as \"BAT\"");
+  } else if (c.id.size() > kMaxIdLength) {
+    report(ptr + "/id",
+           "component id \"" + JsonReader::printable(c.id) + "\" is longer than " + std::to_string(kMaxIdLength) +
+               " characters",
+           "use a short id; the name holds the description");
+  } else if (!std::all_of(c.id.begin(), c.id.end(), validIdCharacter)) {
+    report(ptr + "/id",
+           "component id \"" + JsonReader::printable(c.id) +
+               "\" contains characters other than letters, digits, '-' and '_'",
+           "use letters, digits, '-' or '_' (ids appear in file names, DOT and GraphML)");
+  } else if (looksLikeJunctionId(c.id)) {
+    report(ptr + "/id", "component id \"" + c.id + "\" is reserved for junctions (J followed by digits)",
+           "choose another id, for example \"" + c.id + "X\"");
+  }
+  for (std::size_t j = 0; j < i; ++j) {
+    const Component& other = project_.components[j];
+    if (!c.id.empty() && other.id == c.id)
+      report(
+          ptr + "/id",
+          "duplicate component id \"" + JsonReader::printable(c.id) + "\" (also /components/" + std::to_string(j) + ")",
+          "give every component a unique id");
+    if (!c.name.empty() && other.name == c.name)
+      report(ptr + "/name",
+             "duplicate component name \"" + JsonReader::printable(c.name) + "\" (also /components/" +
+                 std::to_string(j) + ")",
+             "give every component a distinct name so that reports can tell them apart");
+  }
+  for (const auto& [key, value] : c.params) {
+    if (const auto* spec = findKindParameter(c.kind, key))
+      checkRange(ptr + "/params", key.c_str(), value, spec->min, spec->max);
+    else
+      report(ptr + "/params/" + JsonReader::escapePointer(key),
+             "a " + std::string(kindName(c.kind)) + " has no parameter \"" + JsonReader::printable(key) + "\"",
+             "remove it or change the component's kind");
+  }
+  if (c.pump)
+    for (const auto& f : kPumpFields) checkRange(ptr + "/pump", f.key, (*c.pump).*f.member, f.min, f.max);
+
+  auto inRange = [&](const char* name) {
+    const auto* spec = findKindParameter(c.kind, name);
+    double v = c.param(name);
+    return spec && v >= spec->min && v <= spec->max;
+  };
+  if (c.kind == ComponentKind::Drivetrain && inRange("motor_loss_share") && inRange("controller_loss_share")) {
+    double sum = c.param("motor_loss_share") + c.param("controller_loss_share");
+    if (std::abs(sum - 1) > 1e-6)
+      report(ptr + "/params", "the drivetrain's loss shares add up to " + num(sum) + ", not 1",
+             "make motor_loss_share + controller_loss_share = 1 (every loss lands in one of the two lumps)");
+  }
+  if (c.kind == ComponentKind::Radiator && inRange("ua_standstill_W_per_K") && inRange("ua_120kmh_W_per_K") &&
+      c.param("ua_120kmh_W_per_K") < c.param("ua_standstill_W_per_K"))
+    report(ptr + "/params/ua_120kmh_W_per_K",
+           "the radiator's UA at 120 km/h (" + num(c.param("ua_120kmh_W_per_K")) +
+               " W/K) is below its UA at standstill (" + num(c.param("ua_standstill_W_per_K")) + " W/K)",
+           "ram air only adds to the fan's air flow: give ua_120kmh_W_per_K at least ua_standstill_W_per_K");
+}
+
+void ProjectValidator::checkPumpPriority() {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < project_.pumpPriority.size(); ++i) {
+    const std::string& id = project_.pumpPriority[i];
+    const std::string ptr = "/pump_priority/" + std::to_string(i);
+    int idx = id.empty() ? -1 : project_.componentIndex(id);
+    if (idx < 0)
+      report(ptr, "unknown component \"" + JsonReader::printable(id) + "\" in the pump priority",
+             "list only components of /components");
+    else if (!project_.components[idx].pump)
+      report(ptr, "component \"" + id + "\" has no pump", "give it a pump or remove it from the priority list");
+    if (auto [it, inserted] = seen.emplace(id, i); !inserted)
+      report(ptr,
+             "\"" + JsonReader::printable(id) + "\" is listed twice (also /pump_priority/" +
+                 std::to_string(it->second) + ")",
+             "list every pumped component once, highest priority first");
+  }
+}
+
+// ---- modes ------------------------------------------------------------------------
+
+bool ProjectValidator::edgesUsable(std::size_t m) const {
+  const int n = static_cast<int>(project_.components.size());
+  const auto& edges = project_.modes[m].edges;
+  return !edges.empty() && std::all_of(edges.begin(), edges.end(), [&](const HeatTransfer& e) {
+    return e.from >= 0 && e.from < n && e.to >= 0 && e.to < n && e.from != e.to;
+  });
+}
+
+void ProjectValidator::checkModes() {
+  if (project_.modes.empty())
+    report("/modes", "the project has no operating modes", "add at least one mode with its heat transfers");
+  const bool componentsTrusted = trusted("/components") && trusted("/pump_priority");
+  for (std::size_t m = 0; m < project_.modes.size(); ++m) {
+    const Mode& mode = project_.modes[m];
+    const std::string ptr = "/modes/" + std::to_string(m);
+    if (mode.number < 1 || mode.number > kMaxModeNumber)
+      report(ptr + "/number", "mode number " + std::to_string(mode.number) + " is out of range",
+             "number modes from 1 to " + std::to_string(kMaxModeNumber));
+    for (std::size_t k = 0; k < m; ++k)
+      if (project_.modes[k].number == mode.number)
+        report(ptr + "/number",
+               "duplicate mode number " + std::to_string(mode.number) + " (also /modes/" + std::to_string(k) + ")",
+               "give every mode a unique number");
+    checkModeEdges(m);
+    checkConditions(m);
+    if (edgesUsable(m) && componentsTrusted && trusted(ptr + "/edges")) {
+      std::vector<Diagnostic> problems;
+      analyzeMode(project_, static_cast<int>(m), &problems, file_);
+      for (auto& d : problems) report(d.where, std::move(d.message), std::move(d.fix));
+      checkActionsAgainstEdges(m);
+    }
+  }
+}
+
+void ProjectValidator::checkModeEdges(std::size_t m) {
+  const Mode& mode = project_.modes[m];
+  const std::string ptr = "/modes/" + std::to_string(m);
+  const int n = static_cast<int>(project_.components.size());
+  if (mode.edges.empty())
+    report(ptr + "/edges", "mode " + std::to_string(mode.number) + " has no heat transfers",
+           "add at least one {\"from\": ..., \"to\": ...} or remove the mode");
+  auto id = [&](int c) { return project_.components[c].id; };
+  for (std::size_t e = 0; e < mode.edges.size(); ++e) {
+    const auto& h = mode.edges[e];
+    const std::string ep = ptr + "/edges/" + std::to_string(e);
+    if (h.from < 0 || h.from >= n || h.to < 0 || h.to >= n) {
+      report(ep, "heat transfer refers to a component that does not exist", "pick both ends from /components");
+      continue;
+    }
+    if (h.from == h.to) {
+      report(ep, "self-loop: heat transfer from " + id(h.from) + " to itself",
+             "a heat transfer joins two different components; remove this edge");
+      continue;
+    }
+    for (std::size_t prev = 0; prev < e; ++prev) {
+      const auto& o = mode.edges[prev];
+      if (o.from == h.from && o.to == h.to) {
+        report(
+            ep,
+            "duplicate heat transfer " + id(h.from) + " -> " + id(h.to) + " (also edge " + std::to_string(prev) + ")",
+            "remove edge " + std::to_string(e));
+        break;
+      }
+      if (o.from == h.to && o.to == h.from) {
+        report(ep,
+               "heat transfer " + id(h.from) + " -> " + id(h.to) + " is the reverse of edge " + std::to_string(prev) +
+                   " (" + id(o.from) + " -> " + id(o.to) + ")",
+               "keep one direction: heat flows one way in a mode, and one loop would serve both");
+        break;
+      }
+    }
+  }
+}
+
+void ProjectValidator::checkConditions(std::size_t m) {
+  const Mode& mode = project_.modes[m];
+  const auto& k = mode.conditions;
+  const std::string cp = "/modes/" + std::to_string(m) + "/conditions";
+  const std::string modeName = "mode " + std::to_string(mode.number);
+  struct NamedBand {
+    const char* key;
+    const Band& band;
+  };
+  for (const NamedBand& nb : {NamedBand{"ambient_C", k.ambient_C}, NamedBand{"battery_C", k.battery_C},
+                              NamedBand{"drivetrain_C", k.drivetrain_C}}) {
+    const std::string bp = cp + "/" + nb.key;
+    const Band& b = nb.band;
+    bool ok = true;
+    for (auto [bound, value, open] : {std::tuple{"min", b.lo, -INFINITY}, std::tuple{"max", b.hi, INFINITY}}) {
+      if (value == open) continue;  // an open side
+      if (std::isnan(value) || std::isinf(value) || value < kBandMin_C || value > kBandMax_C) {
+        checkRange(bp, bound, value, kBandMin_C, kBandMax_C);
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    if (b.lo > b.hi)
+      report(bp, modeName + ": the " + nb.key + " band is empty (min " + num(b.lo) + " is above max " + num(b.hi) + ")",
+             "swap the bounds, or omit one to leave that side open");
+    else if (b.lo == b.hi)
+      report(bp, modeName + ": the " + nb.key + " band is the single temperature " + num(b.lo),
+             "a measured temperature practically never equals one value; give the band a width");
+  }
+  const bool heatNeed = k.cabin == CabinNeed::Heat, coolNeed = k.cabin == CabinNeed::Cool;
+  if ((heatNeed && isCoolAction(k.cabinAction)) || (coolNeed && isHeatAction(k.cabinAction)) ||
+      (k.cabin == CabinNeed::Off && (isHeatAction(k.cabinAction) || isCoolAction(k.cabinAction))))
+    report(cp + "/cabin_action",
+           modeName + ": cabin need \"" + nameOf(kCabinNeeds, int(k.cabin)) + "\" contradicts cabin_action \"" +
+               nameOf(kActions, int(k.cabinAction)) + "\"",
+           "make the cabin need and the cabin action agree");
+  if (k.season == Season::Charging && k.vehicle == VehicleState::Driving)
+    report(cp + "/vehicle", modeName + ": a charging-season mode cannot apply while the vehicle drives",
+           "set \"vehicle\": \"charging\" or choose the winter or summer season");
+}
+
+void ProjectValidator::checkActionsAgainstEdges(std::size_t m) {
+  const Mode& mode = project_.modes[m];
+  const auto& k = mode.conditions;
+  const std::string cp = "/modes/" + std::to_string(m) + "/conditions";
+  struct Subject {
+    ComponentKind kind;
+    ThermalAction action;
+    const char* key;
+  };
+  for (const Subject& s : {Subject{ComponentKind::CabinHx, k.cabinAction, "cabin_action"},
+                           Subject{ComponentKind::Battery, k.batteryAction, "battery_action"},
+                           Subject{ComponentKind::Drivetrain, k.drivetrainAction, "drivetrain_action"}}) {
+    const bool heat = isHeatAction(s.action), cool = isCoolAction(s.action);
+    if (!heat && !cool) continue;
+    bool anyOfKind = false, anyInvolved = false;
+    for (std::size_t c = 0; c < project_.components.size(); ++c) {
+      if (project_.components[c].kind != s.kind) continue;
+      anyOfKind = true;
+      bool gives = false, receives = false;
+      for (const auto& e : mode.edges) {
+        gives = gives || e.from == int(c);
+        receives = receives || e.to == int(c);
+      }
+      anyInvolved = anyInvolved || gives || receives;
+      const std::string& id = project_.components[c].id;
+      if (heat && gives && !receives)
+        report(cp + "/" + s.key,
+               "mode " + std::to_string(mode.number) + ": " + s.key + " is \"" + nameOf(kActions, int(s.action)) +
+                   "\" but " + id + " only gives heat in this mode",
+               "turn the heat transfers of " + id + " around, or make the action a cooling one");
+      if (cool && receives && !gives)
+        report(cp + "/" + s.key,
+               "mode " + std::to_string(mode.number) + ": " + s.key + " is \"" + nameOf(kActions, int(s.action)) +
+                   "\" but " + id + " only receives heat in this mode",
+               "turn the heat transfers of " + id + " around, or make the action a heating one");
+    }
+    if (anyOfKind && !anyInvolved)
+      report(cp + "/" + s.key,
+             "mode " + std::to_string(mode.number) + ": " + s.key + " is \"" + nameOf(kActions, int(s.action)) +
+                 "\" but no " + std::string(kindName(s.kind)) + " component takes part in a heat transfer",
+             "add the heat transfer that does it, or make the action \"neutral\"");
+  }
+}
+
+// Two modes that a supervisor cannot tell apart (same season, vehicle state
+// and cabin need, temperature bands that overlap in more than a boundary)
+// must not ask for different heat transfers; if they ask for the same ones,
+// one of them is redundant.
+void ProjectValidator::checkModePairs() {
+  std::vector<bool> usable(project_.modes.size());
+  for (std::size_t m = 0; m < project_.modes.size(); ++m)
+    usable[m] = edgesUsable(m) && trusted("/modes/" + std::to_string(m));
+  for (std::size_t b = 0; b < project_.modes.size(); ++b) {
+    for (std::size_t a = 0; a < b; ++a) {
+      if (!usable[a] || !usable[b]) continue;
+      const auto &ka = project_.modes[a].conditions, &kb = project_.modes[b].conditions;
+      if (ka.season != kb.season || ka.vehicle != kb.vehicle || ka.cabin != kb.cabin) continue;
+      if (!bandsOverlap(ka.ambient_C, kb.ambient_C) || !bandsOverlap(ka.battery_C, kb.battery_C) ||
+          !bandsOverlap(ka.drivetrain_C, kb.drivetrain_C))
+        continue;
+      const std::string na = std::to_string(project_.modes[a].number), nb = std::to_string(project_.modes[b].number);
+      if (edgeSet(project_.modes[a]) == edgeSet(project_.modes[b])) {
+        report("/modes/" + std::to_string(b),
+               "mode " + nb + " repeats mode " + na + ": the same heat transfers under overlapping conditions",
+               "remove one of them, or give them conditions that do not overlap");
+        break;
+      }
+      report("/modes/" + std::to_string(b) + "/conditions",
+             "modes " + na + " and " + nb + " contradict each other: both apply at ambient " +
+                 bandText(intersection(ka.ambient_C, kb.ambient_C)) + ", battery " +
+                 bandText(intersection(ka.battery_C, kb.battery_C)) + ", drivetrain " +
+                 bandText(intersection(ka.drivetrain_C, kb.drivetrain_C)) +
+                 " degC but ask for different heat transfers",
+             "narrow the temperature bands of one of them so that mode selection can tell them apart");
+    }
+  }
+}
+
+// ---- scenarios, parameters, study -------------------------------------------------
+
+void ProjectValidator::checkScenarios() {
+  // A mode whose number could not be read would make every scenario that
+  // holds it look wrong.
+  bool modeNumbersTrusted = true;
+  for (std::size_t k = 0; k < project_.modes.size(); ++k)
+    modeNumbersTrusted = modeNumbersTrusted && trusted("/modes/" + std::to_string(k) + "/number");
+  for (std::size_t i = 0; i < project_.scenarios.size(); ++i) {
+    const Scenario& s = project_.scenarios[i];
+    const std::string ptr = "/scenarios/" + std::to_string(i);
+    if (s.name.empty()) report(ptr + "/name", "scenario without a name", "name it, for example \"fixed-mode-3\"");
+    for (std::size_t j = 0; j < i; ++j)
+      if (!s.name.empty() && project_.scenarios[j].name == s.name)
+        report(ptr + "/name",
+               "duplicate scenario name \"" + JsonReader::printable(s.name) + "\" (also /scenarios/" +
+                   std::to_string(j) + ")",
+               "give every scenario a unique name");
+    if (s.kind == Scenario::Kind::Fixed && modeNumbersTrusted && project_.modeIndex(s.mode) < 0) {
+      std::string numbers;
+      for (const auto& m : project_.modes) numbers += (numbers.empty() ? "" : ", ") + std::to_string(m.number);
+      report(ptr + "/mode",
+             "scenario \"" + JsonReader::printable(s.name) + "\" holds mode " + std::to_string(s.mode) +
+                 ", which the project does not define",
+             "use the number of a mode in /modes (" + numbers + ")");
+    }
+    if (s.cycle.empty()) report(ptr + "/cycle", "empty drive cycle", "write \"default\" or the path of a cycle file");
+    for (const auto& f : kScenarioFields) checkRange(ptr, f.key, s.*f.member, f.min, f.max);
+  }
+}
+
+void ProjectValidator::checkParameters() {
+  const auto& sp = project_.parameters;
+  const std::string ptr = "/parameters";
+  auto check = [&](const std::string& p, const auto& fields, const auto& values) {
+    for (const auto& f : fields) checkRange(p, f.key, values.*f.member, f.min, f.max);
+  };
+  check(ptr + "/vehicle", kVehicleFields, sp.vehicle);
+  check(ptr + "/coolant", kCoolantFields, sp.coolant);
+  check(ptr + "/lines", kLineFields, sp.lines);
+  if (sp.lines.cells < kMinLineCells || sp.lines.cells > kMaxLineCells)
+    report(ptr + "/lines/cells", "\"cells\" = " + std::to_string(sp.lines.cells) + " is out of range",
+           "use a whole number between " + std::to_string(kMinLineCells) + " and " + std::to_string(kMaxLineCells));
+  check(ptr + "/losses", kLossFields, sp.losses);
+  check(ptr + "/heat_pump", kHeatPumpFields, sp.heatPump);
+  check(ptr + "/control", kControlFields, sp.control);
+  check(ptr + "/solver", kSolverFields, sp);
+}
+
+void ProjectValidator::checkStudy() {
+  const auto& s = project_.study;
+  const std::string ptr = "/study";
+  if (s.sequences < 1 || s.sequences > kMaxSequences)
+    report(ptr + "/sequences", "\"sequences\" = " + std::to_string(s.sequences) + " is out of range",
+           "sample between 1 and " + std::to_string(kMaxSequences) + " sequences");
+  if (s.maxStates < 1)
+    report(ptr + "/max_states", "\"max_states\" = " + std::to_string(s.maxStates) + " is out of range",
+           "give the exhaustive search a budget of at least 1 state");
+  if (s.threads < 0 || s.threads > kMaxThreads)
+    report(ptr + "/threads", "\"threads\" = " + std::to_string(s.threads) + " is out of range",
+           "use 0 (all hardware threads) up to " + std::to_string(kMaxThreads));
+  for (const auto& f : kStudyFields) checkRange(ptr, f.key, s.*f.member, f.min, f.max);
+}
+
+// ---- public entry point -----------------------------------------------------------
+
+std::vector<Diagnostic> validateProject(const Project& project, const std::string& file) {
+  return ProjectValidator(project, file).run();
+}
+
+}  // namespace tmsarch

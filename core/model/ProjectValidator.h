@@ -1,0 +1,48 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/Diagnostic.h"
+#include "model/Project.h"
+
+namespace tmsarch {
+
+// The meaning of a project (SPEC 11): physical ranges, unique ids and names,
+// references, modes that are empty, contradictory or have no driving pump.
+// Runs on in-memory projects (the GUI while the user edits) and after a file
+// is read. `readProblems` are the problems the file reader already reported:
+// a check whose subject the reader already found broken stays silent, so a
+// user sees the cause once and not its consequences.
+class ProjectValidator {
+ public:
+  ProjectValidator(const Project& project, std::string file, const std::vector<Diagnostic>* readProblems = nullptr);
+
+  std::vector<Diagnostic> run();
+
+ private:
+  bool trusted(const std::string& pointer) const;
+  void report(const std::string& pointer, std::string message, std::string fix);
+  void checkRange(const std::string& pointer, const char* key, double value, double min, double max);
+
+  void checkComponents();
+  void checkComponent(std::size_t index);
+  void checkPumpPriority();
+  void checkModes();
+  void checkModeEdges(std::size_t index);
+  void checkConditions(std::size_t index);
+  void checkActionsAgainstEdges(std::size_t index);
+  void checkModePairs();
+  void checkScenarios();
+  void checkParameters();
+  void checkStudy();
+
+  bool edgesUsable(std::size_t modeIndex) const;  // every edge joins two different known components
+
+  const Project& project_;
+  std::string file_;
+  const std::vector<Diagnostic>* readProblems_;
+  std::vector<Diagnostic> out_;
+};
+
+}  // namespace tmsarch
