@@ -8,9 +8,9 @@ namespace tmsarch {
 // A time-speed table, linearly interpolated (SPEC 7.4).
 struct DriveCycle {
   std::string name;
-  std::vector<double> time_s;      // strictly increasing, starts at 0
-  std::vector<double> speed_mps;   // >= 0
-  bool standIn = false;            // true for the built-in stand-in for US06
+  std::vector<double> time_s;     // strictly increasing, starts at 0
+  std::vector<double> speed_mps;  // >= 0
+  bool standIn = false;           // true for the built-in stand-in for US06
 
   double duration_s() const { return time_s.empty() ? 0 : time_s.back(); }
   // Speed at time t; the cycle repeats past its end.
@@ -27,9 +27,13 @@ struct DriveCycleStats {
   int stops = 0;  // stops inside the cycle (not counting the final stop)
 };
 
+// Speeds at or below this count as standing still for the stop count.
+constexpr double kStandstill_mps = 0.1;
+
 // CSV (`time_s,speed_mph` or `time_s,speed_kmh`) or the EPA dynamometer text
 // format (two header lines, then tab-separated seconds and mph). Throws
-// InputError naming the file and the line.
+// InputError naming the file and the line. A table whose first time is not 0
+// is shifted to start at 0.
 DriveCycle loadDriveCycle(const std::string& path);
 DriveCycle parseDriveCycle(const std::string& text, const std::string& file);
 // The shipped stand-in built to US06's published statistics.

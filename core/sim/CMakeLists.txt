@@ -1,0 +1,15 @@
+add_library(tmsarch_sim STATIC
+  DriveCycle.h DriveCycle.cpp DefaultDriveCycle.cpp
+  VehicleModel.h VehicleModel.cpp
+  ThermalModel.h ThermalModel.cpp
+  PiController.h
+  ModeSelector.h ModeSelector.cpp
+  CvodeIntegrator.h CvodeIntegrator.cpp
+  ScenarioResult.h
+  Simulator.h Simulator.cpp
+  TimeSeriesCsv.h TimeSeriesCsv.cpp
+)
+target_include_directories(tmsarch_sim PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_link_libraries(tmsarch_sim
+  PUBLIC tmsarch_hydraulics tmsarch_model
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense Eigen3::Eigen tmsarch_warnings)
