@@ -5,6 +5,12 @@ add_library(tmsarch_study STATIC
   Study.h Study.cpp
   StudyStages.h DefaultStudyStages.cpp
   StudyMetrics.h StudyMetrics.cpp
+  ResultsFiles.h ResultsFiles.cpp
+  SvgChart.h SvgChart.cpp
+  ReportDocument.h ReportDocument.cpp
+  StudyCharts.h StudyCharts.cpp
+  StudyReport.h StudyReport.cpp
+  HtmlReport.h HtmlReport.cpp
 )
 target_link_libraries(tmsarch_study PUBLIC tmsarch_model Threads::Threads PRIVATE tmsarch_warnings)
 # The stages are tied together here; each links once its library exists.

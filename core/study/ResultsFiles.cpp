@@ -1,0 +1,242 @@
+#include "study/ResultsFiles.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "model/ArchitectureFile.h"
+#include "model/AtomicFile.h"
+#include "model/Diagnostic.h"
+#include "study/Pareto.h"
+#include "study/StudyMetrics.h"
+#include "study/TextJoin.h"
+
+namespace tmsarch {
+namespace {
+
+using nlohmann::json;
+
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+json optionalNumber(const std::optional<double>& v) {
+  return v ? number(*v) : json(nullptr);
+}
+
+json complexityJson(const Complexity& c) {
+  return {{"valves", c.valves},
+          {"t_junctions", c.tJunctions},
+          {"cross_junctions", c.crossJunctions},
+          {"factor", c.factor},
+          {"lines", c.lines},
+          {"total_line_length_m", number(c.totalLineLength_m)},
+          {"three_way_valves", c.threeWayValves},
+          {"four_way_valves", c.fourWayValves},
+          {"inline_valves_after_merge", c.inlineValvesAfterMerge},
+          {"multiway_factor", c.multiwayFactor}};
+}
+
+json scenarioJson(const ScenarioResult& r) {
+  json j;
+  j["name"] = r.scenario;
+  j["kind"] = r.kind == Scenario::Kind::Fixed ? "fixed" : "dynamic";
+  if (r.kind == Scenario::Kind::Fixed) j["mode"] = r.mode;
+  j["status"] = r.ok ? "ok" : "failed";
+  j["error"] = r.ok ? json(nullptr) : json(r.error);
+  auto metric = [&](double v) { return r.ok ? number(v) : json(nullptr); };
+  j["delta_T_cabin"] = metric(r.deltaT_cabin_K);
+  j["delta_T_battery"] = metric(r.deltaT_battery_K);
+  j["battery_rise"] = metric(r.batteryRise_K);
+  j["energy_kWh"] = metric(r.energy_kWh);
+  j["t_heat_s"] = r.ok ? optionalNumber(r.tHeat_s) : json(nullptr);
+  j["modes_visited"] = r.modesVisited;
+  j["fan_energy_kWh"] = metric(r.fanEnergy_kWh);
+  j["mean_cop"] = metric(r.meanCop);
+  j["energy_balance_residual"] = metric(r.energyBalanceResidual);
+  return j;
+}
+
+json architectureJson(const Project& project, const ArchitectureResult& r, int rank) {
+  json j;
+  j["id"] = r.arch.id;
+  j["origin"] = {{"sequence", r.arch.origin.sequence}, {"seed", r.arch.origin.seed}, {"policy", r.arch.origin.policy}};
+  j["complexity"] = complexityJson(r.arch.complexity);
+  j["verified"] = r.verified;
+  json issues = json::array();
+  for (const VerificationIssue& issue : r.verification.issues)
+    issues.push_back({{"mode", issue.mode}, {"reason", issue.reason}});
+  j["verification"] = {{"ok", r.verification.ok() && r.error.empty()}, {"issues", issues}};
+  j["error"] = r.error.empty() ? json(nullptr) : json(r.error);
+  j["objective"] = optionalNumber(r.objective);
+  j["objective_energy_kWh"] = r.objective ? number(r.terms.energy_kWh) : json(nullptr);
+  j["objective_t_heat_s"] = r.objective ? number(r.terms.tHeat_s) : json(nullptr);
+  j["pareto"] = r.pareto;
+  j["pareto_rank"] = rank >= 0 ? json(rank) : json(nullptr);
+  j["weighted_energy_kWh"] = optionalNumber(metricValue(project, r, StudyMetric::WeightedEnergy));
+  json scenarios = json::array();
+  for (const ScenarioResult& s : r.scenarios) scenarios.push_back(scenarioJson(s));
+  j["scenarios"] = scenarios;
+  return j;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string formatNumber(double v) {
+  if (!std::isfinite(v)) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+std::string formatOptional(const std::optional<double>& v) {
+  return v ? formatNumber(*v) : "";
+}
+
+void ensureDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw InputError(Diagnostic{dir.string(), "", "cannot create the directory: " + ec.message(),
+                                "choose an output directory you can write to"});
+}
+
+}  // namespace
+
+json studyResultsToJson(const Project& project, const StudyResult& study) {
+  json j;
+  j["format"] = "tmsarch-results/1";
+  j["project"] = project.name;
+  j["study"] = {{"sequences", study.settings.sequences},
+                {"seed", study.settings.seed},
+                {"policy", std::string(policyName(study.settings.policy))},
+                {"exhaustive", study.settings.exhaustive}};
+  j["objective"] = {
+      {"definition",
+       "j = E/max E + t_heat/max t_heat over the simulated architectures; E and t_heat are weighted sums over the "
+       "objective scenarios; comfort not reached counts as the scenario duration"},
+      {"scenarios", study.objective.scenarios},
+      {"max_energy_kWh", number(study.objective.maxEnergy_kWh)},
+      {"max_t_heat_s", number(study.objective.maxTHeat_s)}};
+  j["pareto_axes"] = {{"x", std::string(metricKey(StudyMetric::ComplexityFactor))},
+                      {"y", std::string(metricKey(StudyMetric::Objective))}};
+  json discovery = json::array();
+  for (const DiscoveryPoint& p : study.enumeration.discovery) discovery.push_back({p.explored, p.unique});
+  j["enumeration"] = {{"sequences_explored", study.enumeration.sequencesExplored},
+                      {"states_explored", study.enumeration.statesExplored},
+                      {"completed", study.enumeration.completed},
+                      {"unique_architectures", study.architectures.size()},
+                      {"discovery", discovery}};
+  j["cancelled"] = study.cancelled;
+
+  std::vector<ObjectivePoint> points;
+  for (const ArchitectureResult& r : study.architectures)
+    points.push_back(r.verified ? ObjectivePoint{double(r.arch.complexity.factor), r.objective} : ObjectivePoint{});
+  std::vector<int> ranks = paretoRanks(points);
+  json archs = json::array();
+  for (std::size_t i = 0; i < study.architectures.size(); ++i)
+    archs.push_back(architectureJson(project, study.architectures[i], ranks[i]));
+  j["architectures"] = archs;
+  return j;
+}
+
+std::string serializeStudyResults(const Project& project, const StudyResult& study) {
+  return studyResultsToJson(project, study).dump(2) + "\n";
+}
+
+std::string studyResultsCsv(const Project&, const StudyResult& study) {
+  std::string out =
+      "architecture,valves,t_junctions,cross_junctions,complexity_factor,multiway_factor,objective,pareto,scenario,"
+      "kind,mode,status,delta_T_cabin_K,delta_T_battery_K,battery_rise_K,energy_kWh,t_heat_s,modes_visited,error\n";
+  for (const ArchitectureResult& r : study.architectures) {
+    const Complexity& c = r.arch.complexity;
+    std::string head = csvField(r.arch.id) + "," + std::to_string(c.valves) + "," + std::to_string(c.tJunctions) + "," +
+                       std::to_string(c.crossJunctions) + "," + std::to_string(c.factor) + "," +
+                       std::to_string(c.multiwayFactor) + "," + formatOptional(r.objective) + "," +
+                       (r.pareto ? "1" : "0") + ",";
+    if (r.scenarios.empty()) {
+      std::string why = !r.error.empty() ? r.error : "not verified";
+      for (const VerificationIssue& issue : r.verification.issues)
+        why += "; mode " + std::to_string(issue.mode) + ": " + issue.reason;
+      out += head + ",,,not verified,,,,,,," + csvField(why) + "\n";
+      continue;
+    }
+    for (const ScenarioResult& s : r.scenarios) {
+      std::string visited;
+      for (int m : s.modesVisited) appendItem(visited, " ", std::to_string(m));
+      auto metric = [&](double v) { return s.ok ? formatNumber(v) : std::string(); };
+      out += head + csvField(s.scenario) + "," + (s.kind == Scenario::Kind::Fixed ? "fixed" : "dynamic") + "," +
+             (s.kind == Scenario::Kind::Fixed ? std::to_string(s.mode) : std::string()) + "," +
+             (s.ok ? "ok" : "failed") + "," + metric(s.deltaT_cabin_K) + "," + metric(s.deltaT_battery_K) + "," +
+             metric(s.batteryRise_K) + "," + metric(s.energy_kWh) + "," +
+             (s.ok ? formatOptional(s.tHeat_s) : std::string()) + "," + visited + "," +
+             (s.ok ? std::string() : csvField(s.error)) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string timeSeriesCsv(const TimeSeries& series) {
+  std::string out;
+  for (const std::string& column : series.columns) appendItem(out, ",", csvField(column));
+  out += "\n";
+  char buffer[32];
+  for (const auto& row : series.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c) out += ',';
+      if (std::isfinite(row[c])) {
+        std::snprintf(buffer, sizeof buffer, "%.7g", row[c]);
+        out += buffer;
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string serializeRunInfo(const StudyResult& study) {
+  json timings = json::array();
+  for (const StageTiming& t : study.timings) timings.push_back({{"stage", t.stage}, {"elapsed_s", t.elapsed_s}});
+  json j = {{"threads", study.threads},
+            {"cancelled", study.cancelled},
+            {"enumeration_elapsed_s", study.enumeration.elapsed_s},
+            {"timings", timings}};
+  return j.dump(2) + "\n";
+}
+
+std::string timeSeriesFileName(const std::string& archId, const std::string& scenario) {
+  std::string name = archId + "_" + scenario;
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  return name + ".csv";
+}
+
+void writeStudyFiles(const Project& project, const StudyResult& study, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path root(dir);
+  ensureDirectory(root / "architectures");
+  ensureDirectory(root / "timeseries");
+  for (const ArchitectureResult& r : study.architectures)
+    saveArchitecture(project, r.arch, (root / "architectures" / (r.arch.id + ".json")).string());
+  writeFileAtomically((root / "results.json").string(), serializeStudyResults(project, study));
+  writeFileAtomically((root / "results.csv").string(), studyResultsCsv(project, study));
+  writeFileAtomically((root / "run.json").string(), serializeRunInfo(study));
+  for (const ArchitectureResult& r : study.architectures)
+    for (const ScenarioResult& s : r.scenarios)
+      if (!s.series.columns.empty())
+        writeFileAtomically((root / "timeseries" / timeSeriesFileName(r.arch.id, s.scenario)).string(),
+                            timeSeriesCsv(s.series));
+}
+
+}  // namespace tmsarch

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "model/Project.h"
+#include "sim/ScenarioResult.h"
+#include "study/Study.h"
+
+namespace tmsarch {
+
+// results.json (format "tmsarch-results/1"): study settings, the objective's
+// definition, the enumeration summary with its discovery curve, and per
+// architecture its complexity, verification, objective, Pareto flag and per
+// scenario metrics. Deterministic: no timings or thread counts (those are in
+// run.json), so equal studies give byte-identical files.
+nlohmann::json studyResultsToJson(const Project& project, const StudyResult& study);
+std::string serializeStudyResults(const Project& project, const StudyResult& study);
+
+// results.csv: one row per architecture and scenario (one row with an empty
+// scenario for an architecture that was not simulated).
+std::string studyResultsCsv(const Project& project, const StudyResult& study);
+
+// One time series as CSV with its column names as header.
+std::string timeSeriesCsv(const TimeSeries& series);
+
+// run.json: what varies between runs of the same study (threads, timings).
+std::string serializeRunInfo(const StudyResult& study);
+
+// "arch-001_fixed-mode-3.csv": file-name safe.
+std::string timeSeriesFileName(const std::string& archId, const std::string& scenario);
+
+// Writes DIR/architectures/<id>.json, DIR/results.json, DIR/results.csv,
+// DIR/run.json and DIR/timeseries/<arch>_<scenario>.csv, each atomically.
+// Throws InputError naming the path when a file cannot be written.
+void writeStudyFiles(const Project& project, const StudyResult& study, const std::string& dir);
+
+}  // namespace tmsarch

@@ -1,0 +1,192 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "FakeStages.h"
+#include "study/ResultsFiles.h"
+#include "study/StudyStages.h"
+
+namespace tmsarch {
+namespace {
+
+using testing::FakeStageConfig;
+using testing::fakeStages;
+
+const Project& project() {
+  return defaultProject();
+}
+
+std::size_t indexOf(const std::string& scenario) {
+  return static_cast<std::size_t>(project().findScenario(scenario) - project().scenarios.data());
+}
+
+TEST(StudyPipeline, EveryVerifiedArchitectureRunsEveryScenarioAndUnverifiedOnesNone) {
+  FakeStageConfig config;
+  config.unverified = {"arch-003"};
+  std::atomic<int> calls{0};
+  config.simulations = &calls;
+  StudyOptions options;
+  options.threads = 2;
+  StudyResult r = runStudyWith(fakeStages(config), project(), options, {}, nullptr);
+  ASSERT_EQ(r.architectures.size(), 5u);
+  const std::size_t scenarios = project().scenarios.size();
+  EXPECT_EQ(calls.load(), static_cast<int>(4 * scenarios));
+  for (const auto& a : r.architectures) {
+    if (a.arch.id == "arch-003") {
+      EXPECT_FALSE(a.verified);
+      EXPECT_TRUE(a.scenarios.empty());
+      EXPECT_FALSE(a.objective);
+      EXPECT_FALSE(a.pareto);
+      ASSERT_EQ(a.verification.issues.size(), 1u);
+      EXPECT_EQ(a.verification.issues[0].mode, 3);
+    } else {
+      EXPECT_TRUE(a.verified);
+      ASSERT_EQ(a.scenarios.size(), scenarios);
+      for (std::size_t s = 0; s < scenarios; ++s) EXPECT_EQ(a.scenarios[s].scenario, project().scenarios[s].name);
+    }
+  }
+  // Complexity from the valve stage plus the plant stage: factor = k + 1.
+  EXPECT_EQ(r.architectures[3].arch.complexity.factor, 5);
+}
+
+TEST(StudyPipeline, ObjectiveAndFrontFromTheSimulatedValues) {
+  // Fake dynamic test (the only objective scenario, 1800 s): E_k = 1 + 0.1 k +
+  // 0.01 * index; odd k reach comfort at 100 k s, even k never (1800 s).
+  StudyResult r = runStudyWith(fakeStages({}), project(), {}, {}, nullptr);
+  const double dyn = static_cast<double>(indexOf("dynamic-winter"));
+  const Scenario& scenario = *project().findScenario("dynamic-winter");
+  ASSERT_EQ(r.objective.scenarios, std::vector<std::string>({"dynamic-winter"}));
+  const double maxE = 1.5 + 0.01 * dyn;
+  const double maxT = scenario.duration_s;
+  EXPECT_DOUBLE_EQ(r.objective.maxEnergy_kWh, maxE);
+  EXPECT_DOUBLE_EQ(r.objective.maxTHeat_s, maxT);
+  for (int k = 1; k <= 5; ++k) {
+    const auto& a = r.architectures[k - 1];
+    const double e = 1.0 + 0.1 * k + 0.01 * dyn;
+    const double t = k % 2 ? 100.0 * k : maxT;
+    ASSERT_TRUE(a.objective);
+    EXPECT_NEAR(*a.objective, e / maxE + t / maxT, 1e-12) << a.arch.id;
+  }
+  // Factors 2..6 rise with k; objectives: k=1 smallest overall, so it alone
+  // is on the front unless a more complex one has a smaller objective:
+  // j1 = (1.1+d)/M + 100/1800, j3 = (1.3+d)/M + 300/1800 > j1, j5 > j3: front = {arch-001}.
+  for (int k = 1; k <= 5; ++k) EXPECT_EQ(r.architectures[k - 1].pareto, k == 1);
+}
+
+TEST(StudyPipeline, AFailingScenarioFailsOnlyThatArchitectureAndScenario) {
+  FakeStageConfig config;
+  config.throwing = {{"arch-002", "fixed-mode-3"}};
+  Project p = project();
+  // An unreadable cycle fails only the scenarios that use it.
+  p.scenarios[indexOf("fixed-mode-8")].cycle = "/nonexistent/cycle.csv";
+  StudyResult r = runStudyWith(fakeStages(config), p, {}, {}, nullptr);
+  for (const auto& a : r.architectures) {
+    for (const auto& s : a.scenarios) {
+      const bool thrown = a.arch.id == "arch-002" && s.scenario == "fixed-mode-3";
+      const bool noCycle = s.scenario == "fixed-mode-8";
+      EXPECT_EQ(s.ok, !thrown && !noCycle) << a.arch.id << " " << s.scenario;
+      if (thrown) {
+        EXPECT_NE(s.error.find("CVODE failed"), std::string::npos) << s.error;
+      }
+      if (noCycle) {
+        EXPECT_NE(s.error.find("/nonexistent/cycle.csv"), std::string::npos) << s.error;
+      }
+    }
+    // Fixed tests do not enter the objective, so every architecture keeps one.
+    EXPECT_TRUE(a.objective) << a.arch.id;
+  }
+}
+
+TEST(StudyPipeline, CycleOverrideAppliesToEveryScenario) {
+  StudyOptions options;
+  options.cyclePath = "missing.csv";
+  options.projectDir = "/some/project";
+  StudyResult r = runStudyWith(fakeStages({}), project(), options, {}, nullptr);
+  for (const auto& a : r.architectures)
+    for (const auto& s : a.scenarios) {
+      EXPECT_FALSE(s.ok);
+      EXPECT_NE(s.error.find("/some/project/missing.csv"), std::string::npos) << s.error;
+    }
+  for (const auto& a : r.architectures) EXPECT_FALSE(a.objective);
+}
+
+TEST(StudyPipeline, ResultsAreIdenticalForAnyThreadCount) {
+  FakeStageConfig config;
+  config.unverified = {"arch-004"};
+  config.throwing = {{"arch-001", "fixed-mode-5"}};
+  config.architectures = 9;
+  std::string reference;
+  for (int threads : {1, 2, 3, 8}) {
+    StudyOptions options;
+    options.threads = threads;
+    StudyResult r = runStudyWith(fakeStages(config), project(), options, {}, nullptr);
+    EXPECT_EQ(r.threads, threads);
+    std::string json = serializeStudyResults(project(), r) + studyResultsCsv(project(), r);
+    if (reference.empty()) reference = json;
+    EXPECT_EQ(json, reference) << "threads " << threads;
+  }
+}
+
+TEST(StudyPipeline, ReportsProgressPerStageAndEachArchitectureOnce) {
+  FakeStageConfig config;
+  config.unverified = {"arch-002"};
+  std::mutex mutex;
+  std::map<std::string, std::pair<std::int64_t, std::int64_t>> last;  // stage -> (done, total)
+  std::map<std::string, int> done;
+  bool monotonic = true;
+  StudyCallbacks callbacks;
+  callbacks.progress = [&](const ProgressReport& p) {
+    std::lock_guard lock(mutex);
+    auto it = last.find(p.stage);
+    if (it != last.end() && p.done < it->second.first) monotonic = false;
+    last[p.stage] = {p.done, p.total};
+  };
+  callbacks.architectureDone = [&](const ArchitectureResult& a) {
+    std::lock_guard lock(mutex);
+    ++done[a.arch.id];
+    if (a.verified) {
+      for (const auto& s : a.scenarios) EXPECT_TRUE(s.ok) << "delivered before its scenarios finished";
+    }
+  };
+  StudyOptions options;
+  options.threads = 2;
+  runStudyWith(fakeStages(config), project(), options, callbacks, nullptr);
+  EXPECT_TRUE(monotonic);
+  const auto runs = static_cast<std::int64_t>(4 * project().scenarios.size());
+  EXPECT_EQ(last["simulate"], std::make_pair(runs, runs));
+  EXPECT_EQ(last["verify"], std::make_pair(std::int64_t{5}, std::int64_t{5}));
+  EXPECT_EQ(last["enumerate"].first, 5);
+  ASSERT_EQ(done.size(), 5u);
+  for (const auto& [id, n] : done) EXPECT_EQ(n, 1) << id;
+}
+
+TEST(StudyPipeline, CancelReturnsWithinHalfASecond) {
+  FakeStageConfig config;
+  config.architectures = 20;
+  config.simulationTime = std::chrono::milliseconds(2000);  // each simulation would take 2 s
+  CancelFlag cancel{false};
+  StudyOptions options;
+  options.threads = 2;
+  std::chrono::steady_clock::time_point cancelledAt, returnedAt;
+  StudyResult result;
+  std::thread worker([&] {
+    result = runStudyWith(fakeStages(config), project(), options, {}, &cancel);
+    returnedAt = std::chrono::steady_clock::now();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  cancelledAt = std::chrono::steady_clock::now();
+  cancel = true;
+  worker.join();
+  const double latency = std::chrono::duration<double>(returnedAt - cancelledAt).count();
+  EXPECT_LT(latency, 0.5);
+  EXPECT_TRUE(result.cancelled);
+  // Nothing finished: every scenario is marked not run or cancelled, none ok.
+  for (const auto& a : result.architectures)
+    for (const auto& s : a.scenarios) EXPECT_FALSE(s.ok);
+}
+
+}  // namespace
+}  // namespace tmsarch

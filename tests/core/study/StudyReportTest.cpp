@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include "SyntheticStudy.h"
+#include "study/HtmlReport.h"
+#include "study/StudyReport.h"
+
+namespace tmsarch {
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+TEST(StudyReport, HtmlContainsEveryFigureInline) {
+  const Project& p = defaultProject();
+  StudyResult study = testing::syntheticStudy(p);
+  StudyReportOptions options;
+  options.drawArchitecture = [](const Project&, const Architecture& a) {
+    return "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><text>drawing " + a.id +
+           "</text></svg>\n";
+  };
+  ReportDocument doc = buildStudyReport(p, study, options);
+  std::string html = renderHtmlReport(doc);
+  for (const std::string& id : studyReportFigureIds())
+    EXPECT_NE(html.find("<figure id=\"" + id + "\">\n<svg"), std::string::npos) << id;
+  EXPECT_NE(html.find("<figure id=\"fig-drawing-arch-001\">"), std::string::npos);
+  EXPECT_NE(html.find("<figure id=\"fig-drawing-arch-003\">"), std::string::npos);
+  EXPECT_EQ(html.find("fig-drawing-arch-002"), std::string::npos);  // not on the front
+  EXPECT_EQ(html.find("<?xml"), std::string::npos);                 // prolog dropped for inline SVG
+  // Self-contained: no external resources.
+  EXPECT_EQ(html.find("src="), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  // 11 charts + 2 drawings, each a complete SVG.
+  EXPECT_EQ(count(html, "<svg"), 13u);
+  EXPECT_EQ(count(html, "</svg>"), 13u);
+  // Sections: setup, complexity, fixed, dynamic, pareto, one per Pareto architecture.
+  EXPECT_EQ(doc.sections.size(), 7u);
+  EXPECT_NE(html.find("<section id=\"arch-003\">"), std::string::npos);
+  // The failure and the verification issue are reported.
+  EXPECT_NE(html.find("CVODE failed at t = 12 s"), std::string::npos);
+  EXPECT_NE(html.find("BAT (idle) lies on a loop"), std::string::npos);
+  // The modes table lists every mode's heat transfers.
+  EXPECT_NE(html.find("LCC-&gt;CAB, DT-&gt;RAD2, BAT-&gt;RAD2, RAD1-&gt;CHL"), std::string::npos);
+}
+
+TEST(StudyReport, ValveScheduleIsModeByValve) {
+  const Project& p = defaultProject();
+  Architecture a = testing::syntheticArchitecture(p, "arch-001", 2);
+  // Valves on L0 (LCC-J1) and L2 (CAB-LCC); L0 closed in even modes.
+  ReportTable t = valveScheduleTable(p, a);
+  EXPECT_EQ(t.header, std::vector<std::string>({"mode", "V1 L0 LCC-J1", "V2 L2 CAB-LCC"}));
+  ASSERT_EQ(t.rows.size(), p.modes.size());
+  EXPECT_EQ(t.rows[0], std::vector<std::string>({"1", "open", "open"}));
+  EXPECT_EQ(t.rows[1], std::vector<std::string>({"2", "closed", "open"}));
+}
+
+TEST(StudyReport, WithoutADrawingThePageListsTheLines) {
+  const Project& p = defaultProject();
+  ReportDocument doc = buildStudyReport(p, testing::syntheticStudy(p), {});
+  std::string html = renderHtmlReport(doc);
+  EXPECT_NE(html.find("L0: LCC-J1 V, L1: J1-CAB, L2: CAB-LCC V."), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tmsarch

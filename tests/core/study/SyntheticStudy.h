@@ -1,0 +1,73 @@
+#pragma once
+
+#include "model/ProjectFile.h"
+#include "study/Study.h"
+
+namespace tmsarch::testing {
+
+// A small study result over the default project, built by hand: three
+// architectures with a shared two-component loop, arch-002 not verified.
+// arch-001 (factor 3, j 1.5) and arch-003 (factor 5, j 1.0) are the front.
+inline Architecture syntheticArchitecture(const Project& p, const std::string& id, int valves) {
+  Architecture a;
+  a.id = id;
+  a.origin = {{1, 8, 3}, 7, "random"};
+  const int lcc = p.componentIndex("LCC"), cab = p.componentIndex("CAB");
+  a.nodes = {{ArchNode::Kind::Component, lcc}, {ArchNode::Kind::Component, cab}, {ArchNode::Kind::Junction, -1}};
+  a.lines = {{0, 2, true, 1.0}, {2, 1, false, 1.0}, {1, 0, valves > 1, 1.0}};
+  for (const Mode& m : p.modes) {
+    ModeRouting r;
+    r.mode = m.number;
+    r.groups = {{{std::min(lcc, cab), std::max(lcc, cab)}, lcc, {0, 1, 2}}};
+    if (m.number % 2 == 0) r.closedValves = {0};
+    a.modes.push_back(r);
+  }
+  a.complexity = {valves, 1, 0, valves + 1, 3, 3.0};
+  return a;
+}
+
+inline StudyResult syntheticStudy(const Project& p) {
+  StudyResult study;
+  study.settings = p.study;
+  study.settings.sequences = 4;
+  study.enumeration.discovery = {{1, 1}, {2, 2}, {3, 3}, {4, 3}};
+  study.enumeration.sequencesExplored = 4;
+  study.objective.scenarios = {"dynamic-winter"};
+  study.objective.maxEnergy_kWh = 2;
+  study.objective.maxTHeat_s = 1800;
+  const int valves[] = {2, 3, 4};
+  const double objective[] = {1.5, 0, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    ArchitectureResult r;
+    r.arch = syntheticArchitecture(p, "arch-00" + std::to_string(k + 1), valves[k]);
+    r.verified = k != 1;
+    if (!r.verified) {
+      r.verification.issues.push_back({4, "BAT (idle) lies on a loop with group {LCC,CAB}"});
+    } else {
+      for (const Scenario& s : p.scenarios) {
+        ScenarioResult sr;
+        sr.scenario = s.name;
+        sr.kind = s.kind;
+        sr.mode = s.mode;
+        sr.ok = !(k == 2 && s.name == "fixed-mode-4");
+        if (!sr.ok) sr.error = "CVODE failed at t = 12 s";
+        sr.deltaT_cabin_K = s.ambient_C < 20 ? 15.0 + k : -10.0 - k;
+        sr.deltaT_battery_K = 2.0 + k;
+        sr.batteryRise_K = 3.0 + k;
+        sr.energy_kWh = 0.5 + 0.25 * k;
+        if (s.kind == Scenario::Kind::Dynamic && k == 0) sr.tHeat_s = 900;  // arch-003 never reaches comfort
+        sr.modesVisited = s.kind == Scenario::Kind::Dynamic ? std::vector<int>{1, 2, 6} : std::vector<int>{s.mode};
+        sr.series.columns = {"time_s", "T_cabin_C"};
+        sr.series.rows = {{0, s.cabin0_C}, {1, s.cabin0_C + 0.5}};
+        r.scenarios.push_back(sr);
+      }
+      r.objective = objective[k];
+      r.terms = {k == 0 ? 1.0 : 2.0, k == 0 ? 900.0 : 1800.0, k == 0 ? 0 : 1};
+      r.pareto = true;
+    }
+    study.architectures.push_back(r);
+  }
+  return study;
+}
+
+}  // namespace tmsarch::testing
