@@ -1,0 +1,33 @@
+#include "valves/ValvePlacer.h"
+
+#include "model/Diagnostic.h"
+#include "valves/ArchitectureComplexity.h"
+#include "valves/ValveProblem.h"
+#include "valves/ValveSearch.h"
+
+namespace tmsarch {
+
+void placeValves(const Project& project, Architecture& arch) {
+  const ValveProblem problem = makeValveProblem(project, arch);
+  const ValveSearchResult result = findMinimumValves(project, problem);
+  if (!result.feasible) {
+    std::vector<Diagnostic> problems;
+    for (const auto& v : result.unavoidable)
+      problems.push_back(Diagnostic{"<architecture " + arch.id + ">", "/modes/" + std::to_string(v.mode),
+                                    "mode " + std::to_string(problem.modes[v.mode].modeNumber) + ": " + v.reason +
+                                        " through its preserved lines alone",
+                                    "no valve set can fix this; re-route the mode's groups"});
+    throw InputError(std::move(problems));
+  }
+  for (auto& line : arch.lines) line.valve = false;
+  for (int l : result.valves) arch.lines[l].valve = true;
+  for (std::size_t m = 0; m < arch.modes.size(); ++m) {
+    auto& closed = arch.modes[m].closedValves;
+    closed.clear();
+    for (int l : result.valves)
+      if (!problem.modes[m].preserved[l]) closed.push_back(l);
+  }
+  arch.complexity = architectureComplexity(project, arch);
+}
+
+}  // namespace tmsarch

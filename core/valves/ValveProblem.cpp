@@ -1,0 +1,238 @@
+#include "valves/ValveProblem.h"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <numeric>
+
+#include "model/Diagnostic.h"
+
+namespace tmsarch {
+namespace {
+
+std::string archFile(const Architecture& arch) {
+  return "<architecture " + (arch.id.empty() ? "?" : arch.id) + ">";
+}
+
+[[noreturn]] void fail(const Architecture& arch, const std::string& where, const std::string& message,
+                       const std::string& fix) {
+  throw InputError(Diagnostic{archFile(arch), where, message, fix});
+}
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Shortest path by the number of branchable lines (0-1 BFS) from any node
+// with dist 0 in `sources` to the first node for which `isTarget` holds,
+// through open lines and never through `avoid`. Returns the lines of the
+// path, empty when no target is reachable (check `reached`).
+template <class IsTarget>
+std::vector<int> zeroOneBfs(const ValveProblem& p, const std::vector<int>& sources, IsTarget isTarget, int avoid,
+                            const std::vector<char>& open, const std::vector<char>& branchable, bool* reached) {
+  const int inf = std::numeric_limits<int>::max();
+  std::vector<int> dist(p.nodeCount, inf), viaLine(p.nodeCount, -1), viaNode(p.nodeCount, -1);
+  std::deque<int> queue;
+  for (int s : sources) {
+    dist[s] = 0;
+    queue.push_back(s);
+  }
+  std::vector<char> done(p.nodeCount, 0);
+  *reached = false;
+  while (!queue.empty()) {
+    int u = queue.front();
+    queue.pop_front();
+    if (done[u]) continue;
+    done[u] = 1;
+    if (isTarget(u)) {
+      std::vector<int> path;
+      for (int x = u; viaLine[x] >= 0; x = viaNode[x]) path.push_back(viaLine[x]);
+      *reached = true;
+      return path;
+    }
+    for (int l : p.incident[u]) {
+      if (!open[l]) continue;
+      int v = p.lineA[l] == u ? p.lineB[l] : p.lineA[l];
+      if (v == avoid) continue;
+      int w = branchable[l] ? 1 : 0;
+      if (dist[u] + w < dist[v]) {
+        dist[v] = dist[u] + w;
+        viaLine[v] = l;
+        viaNode[v] = u;
+        if (w)
+          queue.push_back(v);
+        else
+          queue.push_front(v);
+      }
+    }
+  }
+  return {};
+}
+
+std::string groupName(const Project& project, const ValveProblem& p, int mode, int group) {
+  std::string out = "{";
+  bool first = true;
+  for (int n = 0; n < p.nodeCount; ++n)
+    if (p.modes[mode].label[n] == group) {
+      out += (first ? "" : ",") + project.components[p.component[n]].id;
+      first = false;
+    }
+  return out + "}";
+}
+
+void addBranchable(const std::vector<int>& lines, const std::vector<char>& branchable, std::vector<int>& into) {
+  for (int l : lines)
+    if (branchable[l]) into.push_back(l);
+}
+
+void normalize(std::vector<int>& lines) {
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+}
+
+}  // namespace
+
+ValveProblem makeValveProblem(const Project& project, const Architecture& arch) {
+  ValveProblem p;
+  p.nodeCount = static_cast<int>(arch.nodes.size());
+  p.component.assign(p.nodeCount, -1);
+  const int componentCount = static_cast<int>(project.components.size());
+  std::vector<int> nodeOfComponent(componentCount, -1);
+  for (int n = 0; n < p.nodeCount; ++n) {
+    const ArchNode& node = arch.nodes[n];
+    if (node.kind != ArchNode::Kind::Component) continue;
+    if (node.component < 0 || node.component >= componentCount)
+      fail(arch, "/nodes/" + std::to_string(n), "node refers to an unknown component",
+           "use a component of the project's library");
+    if (nodeOfComponent[node.component] >= 0)
+      fail(arch, "/nodes/" + std::to_string(n), "component " + project.components[node.component].id + " appears twice",
+           "keep one node per component");
+    nodeOfComponent[node.component] = n;
+    p.component[n] = node.component;
+  }
+  p.incident.assign(p.nodeCount, {});
+  for (std::size_t l = 0; l < arch.lines.size(); ++l) {
+    const ArchLine& line = arch.lines[l];
+    if (line.a < 0 || line.a >= p.nodeCount || line.b < 0 || line.b >= p.nodeCount)
+      fail(arch, "/lines/" + std::to_string(l), "line joins a node that does not exist", "join two listed nodes");
+    p.lineA.push_back(line.a);
+    p.lineB.push_back(line.b);
+    p.incident[line.a].push_back(static_cast<int>(l));
+    p.incident[line.b].push_back(static_cast<int>(l));
+  }
+  if (arch.modes.size() != project.modes.size())
+    fail(arch, "/modes",
+         "the architecture routes " + std::to_string(arch.modes.size()) + " modes, the project has " +
+             std::to_string(project.modes.size()),
+         "route every mode of the project, in project order");
+  for (std::size_t m = 0; m < arch.modes.size(); ++m) {
+    const ModeRouting& routing = arch.modes[m];
+    const std::string where = "/modes/" + std::to_string(m);
+    if (routing.mode != project.modes[m].number)
+      fail(arch, where,
+           "mode " + std::to_string(routing.mode) + " is where the project has mode " +
+               std::to_string(project.modes[m].number),
+           "list the modes in project order");
+    ValveProblem::ModeTerminals t;
+    t.modeNumber = routing.mode;
+    t.label.assign(p.nodeCount, ValveProblem::kJunction);
+    for (int n = 0; n < p.nodeCount; ++n)
+      if (p.component[n] >= 0) t.label[n] = ValveProblem::kIdle;
+    t.preserved.assign(arch.lines.size(), 0);
+    for (std::size_t g = 0; g < routing.groups.size(); ++g) {
+      for (int c : routing.groups[g].components) {
+        if (c < 0 || c >= componentCount || nodeOfComponent[c] < 0)
+          fail(arch, where + "/groups/" + std::to_string(g), "group names a component the architecture lacks",
+               "add the component's node or fix the group");
+        t.label[nodeOfComponent[c]] = static_cast<int>(g);
+      }
+      for (int l : routing.groups[g].lines) {
+        if (l < 0 || l >= static_cast<int>(arch.lines.size()))
+          fail(arch, where + "/groups/" + std::to_string(g) + "/lines",
+               "preserved line " + std::to_string(l) + " does not exist", "list existing line ids");
+        t.preserved[l] = 1;
+      }
+    }
+    p.modes.push_back(std::move(t));
+  }
+  return p;
+}
+
+std::vector<ValveViolation> modeViolations(const Project& project, const ValveProblem& p, int mode,
+                                           const std::vector<char>& open, const std::vector<char>& branchable) {
+  const auto& label = p.modes[mode].label;
+  std::vector<ValveViolation> out;
+  std::vector<int> parent(p.nodeCount);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t l = 0; l < p.lineA.size(); ++l)
+    if (open[l]) parent[findRoot(parent, p.lineA[l])] = findRoot(parent, p.lineB[l]);
+
+  // Per connected part: the first group seen in it and whether a second one is there.
+  std::vector<int> groupOfPart(p.nodeCount, -1);
+  std::vector<char> joined(p.nodeCount, 0);
+  for (int n = 0; n < p.nodeCount; ++n) {
+    if (label[n] < 0) continue;
+    int r = findRoot(parent, n);
+    if (groupOfPart[r] < 0)
+      groupOfPart[r] = label[n];
+    else if (groupOfPart[r] != label[n] && !joined[r]) {
+      joined[r] = 1;
+      // SPEC 2.2: a path from the part's first group to another group.
+      const int g = groupOfPart[r];
+      std::vector<int> sources;
+      for (int s = 0; s < p.nodeCount; ++s)
+        if (label[s] == g) sources.push_back(s);
+      bool reached = false;
+      auto path = zeroOneBfs(
+          p, sources, [&](int v) { return label[v] >= 0 && label[v] != g; }, -1, open, branchable, &reached);
+      ValveViolation v;
+      v.mode = mode;
+      addBranchable(path, branchable, v.branchable);
+      normalize(v.branchable);
+      v.reason = "groups " + groupName(project, p, mode, g) + " and " + groupName(project, p, mode, label[n]) +
+                 " share coolant";
+      out.push_back(std::move(v));
+    }
+  }
+
+  // SPEC 2.3: an idle component on a loop inside a part that holds a group.
+  for (int c = 0; c < p.nodeCount; ++c) {
+    if (label[c] != ValveProblem::kIdle) continue;
+    const int part = findRoot(parent, c);
+    if (groupOfPart[part] < 0) continue;
+    std::vector<int> ends;
+    for (int l : p.incident[c])
+      if (open[l]) ends.push_back(l);
+    if (ends.size() != 2) continue;
+    const int u = p.lineA[ends[0]] == c ? p.lineB[ends[0]] : p.lineA[ends[0]];
+    const int w = p.lineA[ends[1]] == c ? p.lineB[ends[1]] : p.lineA[ends[1]];
+    if (u == c || w == c) continue;  // a self-loop at a component is a structural fault, not a loop through it
+    bool closes = false;
+    std::vector<int> cycle = zeroOneBfs(
+        p, {u}, [&](int v) { return v == w; }, c, open, branchable, &closes);
+    if (!closes) continue;
+    cycle.push_back(ends[0]);
+    cycle.push_back(ends[1]);
+    std::vector<int> onCycle = {c};
+    for (int l : cycle) {
+      onCycle.push_back(p.lineA[l]);
+      onCycle.push_back(p.lineB[l]);
+    }
+    const int g = groupOfPart[part];
+    bool reached = false;
+    auto toGroup = zeroOneBfs(
+        p, onCycle, [&](int v) { return label[v] == g; }, -1, open, branchable, &reached);
+    ValveViolation v;
+    v.mode = mode;
+    addBranchable(cycle, branchable, v.branchable);
+    addBranchable(toGroup, branchable, v.branchable);
+    normalize(v.branchable);
+    v.reason =
+        project.components[p.component[c]].id + " (idle) lies on a loop with group " + groupName(project, p, mode, g);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace tmsarch

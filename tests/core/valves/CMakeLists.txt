@@ -1,0 +1,3 @@
+tmsarch_add_gtest(test_valves
+  SOURCES HandArchitectures.h HandArchitectures.cpp ValvePlacerTest.cpp MultiwayValvesTest.cpp
+  LIBS tmsarch_valves)
