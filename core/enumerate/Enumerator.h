@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "model/Architecture.h"
@@ -18,7 +19,8 @@ struct EnumerationOptions {
   bool exhaustive = false;
   std::int64_t maxStates = 1'000'000;
   double timeLimit_s = 600;
-  int threads = 0;  // 0 = hardware concurrency; results never depend on it
+  int threads = 0;          // 0 = hardware concurrency; results never depend on it
+  std::string projectFile;  // names the project in diagnostics ("" = "<project>")
 };
 EnumerationOptions enumerationOptions(const StudySettings& settings);
 
@@ -40,7 +42,25 @@ struct EnumerationResult {
 };
 
 // Throws InputError when a mode cannot be enabled (naming the mode and edge).
+//
+// Sampling: sequence i (0-based) shuffles the modes with a generator seeded
+// from (seed, i, 0) and breaks ties between minimum augmentations with one
+// seeded from (seed, i, 1); policy `random` picks uniformly over the exact
+// list of minimum augmentations of each edge (every one keeps its chance),
+// `first` the lexicographically smallest new-line set (lowest port ids),
+// `all` branches over every one. Sequence results are merged in sequence
+// order, so the architectures, their ids and the discovery curve are the
+// same for any thread count. An architecture's origin holds the order in
+// which its modes were added (enabled modes dropped early are placed where
+// they were dropped), and for `random` the tie seed (seed, i, 1), so
+// architectureFromSequence(origin) rebuilds it.
 EnumerationResult enumerateArchitectures(const Project& project, const EnumerationOptions& options,
                                          const ProgressCallback& progress = {}, const CancelFlag* cancel = nullptr);
+
+// One sequence of mode numbers with policy `first` or `random` (ties drawn
+// from tieSeed): the reduced architecture, routing filled, valves unplaced,
+// canonical form set, id empty.
+Architecture architectureFromSequence(const Project& project, const std::vector<int>& modeNumbers, BranchPolicy policy,
+                                      std::uint64_t tieSeed = 0, const std::string& projectFile = {});
 
 }  // namespace tmsarch

@@ -1,0 +1,13 @@
+add_library(tmsarch_enumerate STATIC
+  Enumerator.h Enumerator.cpp
+  PortGraph.h PortGraph.cpp
+  CycleSearch.h CycleSearch.cpp
+  ModeRouter.h ModeRouter.cpp
+  Reduction.h Reduction.cpp
+  CanonicalForm.h CanonicalForm.cpp
+  SplitMix.h
+  SequenceRunner.h SequenceRunner.cpp
+  ExhaustiveSearch.h ExhaustiveSearch.cpp
+)
+target_include_directories(tmsarch_enumerate PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_link_libraries(tmsarch_enumerate PUBLIC tmsarch_model Threads::Threads PRIVATE PkgConfig::NAUTY tmsarch_warnings)

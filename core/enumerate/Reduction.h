@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include "enumerate/ModeRouter.h"
+#include "enumerate/PortGraph.h"
+#include "model/Architecture.h"
+#include "model/ModeAnalysis.h"
+#include "model/Project.h"
+
+namespace tmsarch {
+
+// SPEC 5.1 on the final port graph: junctions of degree <= 1 go with their
+// line (repeatedly), degree-2 junctions are removed by joining their two
+// lines. Returns the reduced Architecture: components first (project
+// order), then the remaining junctions in port order; lines sorted by their
+// lowest port; per-mode GroupRouting::lines = the reduced lines whose chains
+// the group's cycles use. `routings` is indexed by mode index. Valves are not
+// placed; complexity holds the junction pieces (SPEC 5.2), lines and length.
+//
+// A chain holds at most one junction-to-junction line (every junction is a
+// port junction, joined to its component), so a reduced line is one default
+// line long; the formula below still sums the lines of the chain.
+Architecture reduceArchitecture(const Project& project, const std::vector<ModeAnalysis>& analyses,
+                                const PortGraph& graph, const std::vector<PortModeRouting>& routings);
+
+// T-junctions and crosses of a junction of degree d (SPEC 5.2).
+int tPiecesOfDegree(int degree);
+int crossPiecesOfDegree(int degree);
+
+}  // namespace tmsarch
