@@ -145,7 +145,8 @@ RandomCase randomCase(std::mt19937& rng) {
   const int components = uniform(2, 4), junctions = uniform(2, 4), modes = uniform(1, 3);
   for (int c = 0; c < components; ++c) {
     Component comp;
-    comp.id = "C" + std::to_string(c);
+    comp.id = "C";
+    comp.id += std::to_string(c);
     rc.project.components.push_back(comp);
   }
   for (int m = 0; m < modes; ++m) {

@@ -1,0 +1,115 @@
+#include "plant/ArchitectureLayout.h"
+
+#include <graphviz/gvc.h>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/ArchitectureFile.h"
+#include "plant/GraphvizLock.h"
+#include "plant/NumberedLabel.h"
+
+namespace tmsarch {
+namespace {
+
+constexpr double kPointsPerInch = 72.0;
+
+std::string attribute(void* object, const char* name) {
+  const char* value = agget(object, const_cast<char*>(name));
+  return value ? std::string(value) : std::string();
+}
+
+bool parsePoint(const std::string& text, LayoutPoint* p) {
+  return std::sscanf(text.c_str(), "%lf,%lf", &p->x, &p->y) == 2;
+}
+
+// "e,x,y s,x,y x,y x,y ..." -> the control points (arrow end points skipped).
+std::vector<LayoutPoint> parseSpline(const std::string& pos) {
+  std::vector<LayoutPoint> points;
+  std::istringstream in(pos);
+  std::string token;
+  while (in >> token) {
+    if (token.rfind("e,", 0) == 0 || token.rfind("s,", 0) == 0) continue;
+    if (token == ";") break;  // further splines of the same edge (concentrated) are not used
+    LayoutPoint p;
+    if (parsePoint(token, &p)) points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace
+
+ArchitectureLayout layoutArchitecture(const Project& project, const Architecture& arch, const ArchitectureView& view,
+                                      const std::string& engine) {
+  const std::string dot = architectureToDot(project, arch, view);
+  const ArchitectureViewState state = viewState(arch, view);
+  ArchitectureLayout out;
+
+  std::lock_guard<std::mutex> lock(graphvizMutex());
+  std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), gvFreeContext);
+  Agraph_t* g = agmemread(dot.c_str());
+  if (!g) throw std::runtime_error("Graphviz could not read the architecture graph");
+  if (gvLayout(gvc.get(), g, engine.c_str()) != 0) {
+    agclose(g);
+    throw std::runtime_error("Graphviz layout \"" + engine + "\" failed");
+  }
+  attach_attrs(g);
+
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::sscanf(attribute(g, "bb").c_str(), "%lf,%lf,%lf,%lf", &x0, &y0, &x1, &y1);
+  out.width = x1 - x0;
+  out.height = y1 - y0;
+  auto toScene = [&](LayoutPoint p) { return LayoutPoint{p.x - x0, y1 - p.y}; };
+
+  for (std::size_t n = 0; n < arch.nodes.size(); ++n) {
+    NodeLayout node;
+    node.archNode = static_cast<int>(n);
+    node.id = nodeId(project, arch, static_cast<int>(n));
+    node.component = arch.nodes[n].kind == ArchNode::Kind::Component;
+    node.pumped = node.component && arch.nodes[n].component >= 0 &&
+                  arch.nodes[n].component < static_cast<int>(project.components.size()) &&
+                  project.components[arch.nodes[n].component].pump.has_value();
+    node.group = state.nodeGroup[n];
+    if (Agnode_t* gn = agnode(g, const_cast<char*>(node.id.c_str()), 0)) {
+      LayoutPoint p;
+      if (parsePoint(attribute(gn, "pos"), &p)) node.centre = toScene(p);
+      node.width = std::atof(attribute(gn, "width").c_str()) * kPointsPerInch;
+      node.height = std::atof(attribute(gn, "height").c_str()) * kPointsPerInch;
+      node.label = attribute(gn, "label");
+    }
+    out.nodes.push_back(std::move(node));
+  }
+
+  out.edges.resize(arch.lines.size());
+  for (std::size_t l = 0; l < arch.lines.size(); ++l) {
+    EdgeLayout& e = out.edges[l];
+    e.archLine = static_cast<int>(l);
+    e.tail = arch.lines[l].a;
+    e.head = arch.lines[l].b;
+    e.valve = arch.lines[l].valve;
+    e.closed = state.lineClosed[l];
+    e.group = state.lineGroup[l];
+    if (e.valve) e.label = numberedLabel("V", state.valveNumber[l]);
+  }
+  for (Agnode_t* n = agfstnode(g); n; n = agnxtnode(g, n))
+    for (Agedge_t* edge = agfstout(g, n); edge; edge = agnxtout(g, edge)) {
+      const std::string id = attribute(edge, "id");
+      if (id.size() < 2 || id[0] != 'L') continue;
+      const int l = std::atoi(id.c_str() + 1);
+      if (l < 0 || l >= static_cast<int>(arch.lines.size())) continue;
+      EdgeLayout& e = out.edges[l];
+      for (const LayoutPoint& p : parseSpline(attribute(edge, "pos"))) e.spline.push_back(toScene(p));
+      LayoutPoint lp;
+      if (parsePoint(attribute(edge, "lp"), &lp)) {
+        e.hasLabel = true;
+        e.labelPosition = toScene(lp);
+      }
+    }
+  gvFreeLayout(gvc.get(), g);
+  agclose(g);
+  return out;
+}
+
+}  // namespace tmsarch

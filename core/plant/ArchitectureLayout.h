@@ -1,0 +1,58 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/Architecture.h"
+#include "model/Project.h"
+#include "plant/ArchitectureDot.h"
+
+namespace tmsarch {
+
+// A Graphviz layout as plain data for a UI to draw. Units are points
+// (1/72 inch); y grows downwards (scene convention), origin at the top-left
+// corner of the bounding box.
+struct LayoutPoint {
+  double x = 0;
+  double y = 0;
+};
+
+struct NodeLayout {
+  int archNode = -1;
+  std::string id;     // "LCC", "J3"
+  std::string label;  // as drawn ("LCC\npump")
+  bool component = false;
+  bool pumped = false;
+  int group = -1;  // in a mode view: the group index in ModeRouting, -1 idle or junction
+  LayoutPoint centre;
+  double width = 0;
+  double height = 0;
+};
+
+struct EdgeLayout {
+  int archLine = -1;
+  int tail = -1, head = -1;  // architecture nodes
+  std::string label;         // "V2" for a valve, empty otherwise
+  bool valve = false;
+  bool closed = false;  // in a mode view: its valve is closed
+  int group = -1;       // in a mode view: group whose preserved loop holds it, -1 none
+  // Cubic B-spline control points as Graphviz gives them: p0, then triples
+  // (c1, c2, p) per segment; a straight edge has 4 points.
+  std::vector<LayoutPoint> spline;
+  bool hasLabel = false;
+  LayoutPoint labelPosition;
+};
+
+struct ArchitectureLayout {
+  double width = 0;
+  double height = 0;
+  std::vector<NodeLayout> nodes;  // in architecture node order
+  std::vector<EdgeLayout> edges;  // in architecture line order
+};
+
+// Lays the architecture out with Graphviz (`engine` "neato" or "dot").
+// Throws std::runtime_error when Graphviz fails.
+ArchitectureLayout layoutArchitecture(const Project& project, const Architecture& arch,
+                                      const ArchitectureView& view = {}, const std::string& engine = "neato");
+
+}  // namespace tmsarch

@@ -1,0 +1,9 @@
+add_library(tmsarch_plant STATIC
+  PlantNetwork.h
+  PlantBuilder.h PlantBuilder.cpp
+  GraphvizLock.h GraphvizLock.cpp
+  NumberedLabel.h
+  ArchitectureDot.h ArchitectureDot.cpp
+  ArchitectureLayout.h ArchitectureLayout.cpp
+)
+target_link_libraries(tmsarch_plant PUBLIC tmsarch_valves PRIVATE PkgConfig::GVC tmsarch_warnings)
