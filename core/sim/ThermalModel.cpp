@@ -113,6 +113,7 @@ ThermalModel::ThermalModel(const Project& project, const PlantNetwork& plant, co
   lossUa_.resize(stateCount_, 0.0);
   heat_.assign(stateCount_, 0.0);
   nodeT_.assign(plant.nodes.size(), 0.0);
+  mixing_.assign(plant.nodes.size(), {});
   flow_.assign(ne, 0.0);
   flowing_.assign(ne, false);
   upstreamNode_.assign(ne, -1);
