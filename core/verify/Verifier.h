@@ -20,6 +20,16 @@ struct VerificationReport {
   std::vector<VerificationIssue> issues;
 };
 
+struct VerificationOptions {
+  // Also solve each mode's hydraulics and check that every component of every
+  // group carries flow and no idle component does.
+  bool hydraulics = true;
+  double minGroupFlow_Lpm = 0.1;   // a group's component must carry at least this
+  double maxIdleFlow_Lpm = 0.001;  // an idle component at most this
+};
+
 VerificationReport verifyArchitecture(const Project& project, const Architecture& arch);
+VerificationReport verifyArchitecture(const Project& project, const Architecture& arch,
+                                      const VerificationOptions& options);
 
 }  // namespace tmsarch

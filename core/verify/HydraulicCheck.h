@@ -1,0 +1,17 @@
+#pragma once
+
+#include <vector>
+
+#include "model/ModeAnalysis.h"
+#include "model/Project.h"
+#include "plant/PlantNetwork.h"
+#include "verify/Verifier.h"
+
+namespace tmsarch {
+
+// SPEC 6: solves the mode's hydraulics and checks that every component of
+// every group carries flow and that no idle component does.
+void checkHydraulics(const Project& project, const PlantNetwork& plant, int modeIndex, const ModeAnalysis& analysis,
+                     const VerificationOptions& options, std::vector<VerificationIssue>& issues);
+
+}  // namespace tmsarch

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <vector>
+
+#include "model/ModeAnalysis.h"
+#include "model/Project.h"
+#include "plant/PlantNetwork.h"
+#include "verify/Verifier.h"
+
+namespace tmsarch {
+
+// SPEC 2.1-2.3 for one mode on the plant network with its closed valves
+// removed. The loops are searched from scratch here (depth-first enumeration
+// of simple cycles on the small plant graph), not taken from the routing.
+void checkPlantMode(const Project& project, const PlantNetwork& plant, int modeIndex, const ModeAnalysis& analysis,
+                    std::vector<VerificationIssue>& issues);
+
+}  // namespace tmsarch

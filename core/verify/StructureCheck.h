@@ -1,0 +1,21 @@
+#pragma once
+
+#include <vector>
+
+#include "model/Architecture.h"
+#include "model/ModeAnalysis.h"
+#include "model/Project.h"
+#include "verify/Verifier.h"
+
+namespace tmsarch {
+
+// Structural checks of an architecture against its project: references,
+// component degree exactly 2, mode list, groups and driving pumps as the
+// project defines them, preserved and closed lines that exist, closed valves
+// only on valved lines and never on a preserved line, stored complexity.
+// Returns false when the architecture cannot be turned into a plant (the mode
+// checks are then skipped); the issues go to `issues` either way.
+bool checkStructure(const Project& project, const Architecture& arch, const std::vector<ModeAnalysis>& analyses,
+                    std::vector<VerificationIssue>& issues);
+
+}  // namespace tmsarch
