@@ -1,0 +1,143 @@
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "CommandLine.h"
+#include "Commands.h"
+#include "model/ArchitectureFile.h"
+#include "model/AtomicFile.h"
+#include "model/Diagnostic.h"
+#include "plant/PlantBuilder.h"
+#include "sim/DriveCycle.h"
+#include "sim/Simulator.h"
+#include "sim/TimeSeriesCsv.h"
+
+namespace tmsarch::cli {
+namespace {
+
+nlohmann::json metricsJson(const ScenarioResult& r) {
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["kind"] = r.kind == Scenario::Kind::Fixed ? "fixed" : "dynamic";
+  if (r.kind == Scenario::Kind::Fixed) j["mode"] = r.mode;
+  j["ok"] = r.ok;
+  if (!r.ok) {
+    j["error"] = r.error;
+    return j;
+  }
+  j["delta_T_cabin_K"] = r.deltaT_cabin_K;
+  j["delta_T_battery_K"] = r.deltaT_battery_K;
+  j["battery_rise_K"] = r.batteryRise_K;
+  j["energy_kWh"] = r.energy_kWh;
+  j["compressor_energy_kWh"] = r.compressorEnergy_kWh;
+  j["pump_energy_kWh"] = r.pumpEnergy_kWh;
+  j["heater_energy_kWh"] = r.heaterEnergy_kWh;
+  j["fan_energy_kWh"] = r.fanEnergy_kWh;
+  j["t_comfort_C"] = r.tComfort_C;
+  j["t_heat_s"] = r.tHeat_s ? nlohmann::json(*r.tHeat_s) : nlohmann::json("not reached");
+  j["modes_visited"] = r.modesVisited;
+  j["mean_cop"] = r.meanCop;
+  j["energy_balance_residual"] = r.energyBalanceResidual;
+  j["energy_moved_kWh"] = r.energyMoved_kWh;
+  return j;
+}
+
+std::string safeFileName(const std::string& name) {
+  std::string s;
+  for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return s.empty() ? "scenario" : s;
+}
+
+}  // namespace
+
+int simulateCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CommandLine cl("simulate", "--arch FILE (--scenario NAME | --all) --out DIR [--cycle FILE] [--project P]",
+                 "Simulates one architecture (tmsarch-architecture/1 JSON) in the project's scenarios and writes "
+                 "DIR/metrics.json and one time-series CSV per scenario. Exit 0 when every scenario ran, 1 when one "
+                 "failed (the reason is in metrics.json), 2 on bad input.");
+  cl.option("--arch", "FILE", "architecture file");
+  cl.option("--scenario", "NAME", "scenario to run");
+  cl.flag("--all", "run every scenario of the project");
+  cl.option("--cycle", "FILE", "drive cycle for every scenario (default: each scenario's own cycle)");
+  cl.option("--project", "P", "project file (default: the embedded default project)");
+  cl.option("--out", "DIR", "output directory (created when missing)");
+  int code = 0;
+  if (!cl.parse(args, out, err, &code)) return code;
+  const auto archPath = cl.value("--arch");
+  const auto outDir = cl.value("--out");
+  if (!archPath || !outDir || (cl.has("--all") == cl.value("--scenario").has_value())) {
+    err << "tmsarch-cli simulate: give --arch FILE, --out DIR and either --scenario NAME or --all\n";
+    return kExitBadInput;
+  }
+  auto project = loadProjectOrDefault(cl.value("--project").value_or(""), err);
+  if (!project) return kExitBadInput;
+
+  std::vector<const Scenario*> scenarios;
+  if (auto name = cl.value("--scenario")) {
+    const Scenario* s = project->findScenario(*name);
+    if (!s) {
+      err << "tmsarch-cli simulate: no scenario '" << *name << "' in the project; scenarios:";
+      for (const auto& sc : project->scenarios) err << " " << sc.name;
+      err << "\n";
+      return kExitBadInput;
+    }
+    scenarios.push_back(s);
+  } else {
+    for (const auto& s : project->scenarios) scenarios.push_back(&s);
+  }
+
+  Architecture arch;
+  PlantNetwork plant;
+  std::map<std::string, DriveCycle> cycles;
+  try {
+    arch = loadArchitecture(*project, *archPath);
+    plant = buildPlant(*project, arch);
+    if (auto c = cl.value("--cycle")) cycles["--cycle"] = loadDriveCycle(*c);
+    for (const Scenario* s : scenarios)
+      if (!cl.value("--cycle") && s->cycle != "default" && !cycles.count(s->cycle))
+        cycles[s->cycle] = loadDriveCycle(s->cycle);
+  } catch (const InputError& e) {
+    err << formatDiagnostics(e.diagnostics()) << "\n";
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(*outDir, ec);
+  if (ec) {
+    err << "tmsarch-cli simulate: cannot create " << *outDir << ": " << ec.message() << "\n";
+    return kExitBadInput;
+  }
+
+  nlohmann::json metrics;
+  metrics["architecture"] = arch.id;
+  metrics["scenarios"] = nlohmann::json::array();
+  bool allOk = true;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = *scenarios[i];
+    const DriveCycle& cycle = cl.value("--cycle")    ? cycles.at("--cycle")
+                              : s.cycle == "default" ? defaultDriveCycle()
+                                                     : cycles.at(s.cycle);
+    err << "simulate " << (i + 1) << "/" << scenarios.size() << " " << s.name << "\n";
+    const ScenarioResult r = simulateScenario(*project, arch, plant, s, cycle);
+    if (!r.ok) {
+      allOk = false;
+      err << "  failed: " << r.error << "\n";
+    }
+    nlohmann::json m = metricsJson(r);
+    if (r.ok) {
+      const std::string csv = safeFileName(s.name) + ".csv";
+      std::ostringstream text;
+      writeTimeSeriesCsv(r.series, text);
+      writeFileAtomically((std::filesystem::path(*outDir) / csv).string(), text.str());
+      m["time_series"] = csv;
+    }
+    metrics["scenarios"].push_back(m);
+  }
+  writeFileAtomically((std::filesystem::path(*outDir) / "metrics.json").string(), metrics.dump(2) + "\n");
+  out << "wrote " << (std::filesystem::path(*outDir) / "metrics.json").string() << " (" << scenarios.size()
+      << " scenarios" << (allOk ? "" : ", some failed") << ")\n";
+  return allOk ? kExitOk : kExitFailure;
+}
+
+}  // namespace tmsarch::cli

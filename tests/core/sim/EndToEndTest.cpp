@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "enumerate/Enumerator.h"
+#include "model/ProjectFile.h"
+#include "plant/PlantBuilder.h"
+#include "sim/Simulator.h"
+#include "valves/ValvePlacer.h"
+
+namespace tmsarch {
+namespace {
+
+// The full pipeline on enumerated architectures: every default scenario
+// runs, conserves energy, and the dynamic winter test behaves as SPEC 7.6
+// describes.
+class EnumeratedArchitecture : public ::testing::TestWithParam<int> {
+ protected:
+  static Project calibrated() {
+    Project p = defaultProject();
+    // The calibrated battery thermal mass (resources/calibration.md); a no-op
+    // once the default project carries it.
+    p.components[p.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.75e6;
+    return p;
+  }
+};
+
+TEST_P(EnumeratedArchitecture, EveryDefaultScenarioRunsAndConservesEnergy) {
+  const Project project = calibrated();
+  std::vector<int> sequence(project.modes.size());
+  for (std::size_t i = 0; i < sequence.size(); ++i) sequence[i] = project.modes[i].number;
+  // Rotate the sequence so that each parameter gives another architecture.
+  std::rotate(sequence.begin(), sequence.begin() + GetParam(), sequence.end());
+  Architecture arch = architectureFromSequence(project, sequence, BranchPolicy::First);
+  placeValves(project, arch);
+  const PlantNetwork plant = buildPlant(project, arch);
+  for (const Scenario& s : project.scenarios) {
+    const ScenarioResult r = simulateScenario(project, arch, plant, s, defaultDriveCycle());
+    ASSERT_TRUE(r.ok) << s.name << ": " << r.error;
+    EXPECT_LT(r.energyBalanceResidual, 1e-3) << s.name;
+    if (s.kind == Scenario::Kind::Dynamic) {
+      EXPECT_EQ(r.modesVisited, (std::vector<int>{1, 2, 6})) << s.name;
+      ASSERT_TRUE(r.tHeat_s.has_value());
+      EXPECT_GT(*r.tHeat_s, 180);
+      EXPECT_LT(*r.tHeat_s, 900);
+    }
+    if (s.name == "fixed-mode-1") {
+      EXPECT_GT(r.meanCop, 1.5);
+      EXPECT_LT(r.meanCop, 3.5);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sequences, EnumeratedArchitecture, ::testing::Values(0, 4, 8));
+
+}  // namespace
+}  // namespace tmsarch
