@@ -10,11 +10,11 @@
 namespace tmsarch {
 
 VerificationReport verifyArchitecture(const Project& project, const Architecture& arch) {
-  return verifyArchitecture(project, arch, VerificationOptions{});
+  return verifyArchitectureWith(project, arch, VerificationOptions{});
 }
 
-VerificationReport verifyArchitecture(const Project& project, const Architecture& arch,
-                                      const VerificationOptions& options) {
+VerificationReport verifyArchitectureWith(const Project& project, const Architecture& arch,
+                                          const VerificationOptions& options) {
   VerificationReport report;
   std::vector<ModeAnalysis> analyses;
   try {

@@ -29,7 +29,9 @@ struct VerificationOptions {
 };
 
 VerificationReport verifyArchitecture(const Project& project, const Architecture& arch);
-VerificationReport verifyArchitecture(const Project& project, const Architecture& arch,
-                                      const VerificationOptions& options);
+// The same with options (a separate name so that `verifyArchitecture` stays
+// one function that can be stored in a std::function).
+VerificationReport verifyArchitectureWith(const Project& project, const Architecture& arch,
+                                          const VerificationOptions& options);
 
 }  // namespace tmsarch

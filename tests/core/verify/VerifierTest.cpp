@@ -91,10 +91,10 @@ TEST_F(HandVerifier, HydraulicCheckFindsAGroupComponentWithoutFlow) {
   // which shows the hydraulic check runs and reads the solved flows.
   VerificationOptions options;
   options.minGroupFlow_Lpm = 1e6;
-  const VerificationReport r = verifyArchitecture(project, arch, options);
+  const VerificationReport r = verifyArchitectureWith(project, arch, options);
   EXPECT_TRUE(hasIssue(r, 1, "LCC of group {LCC,CAB,BAT} carries no flow")) << describe(r);
   options.hydraulics = false;
-  EXPECT_TRUE(verifyArchitecture(project, arch, options).ok());
+  EXPECT_TRUE(verifyArchitectureWith(project, arch, options).ok());
 }
 
 }  // namespace
