@@ -24,6 +24,9 @@ struct CvodeIntegrator::Impl {
 
 namespace {
 
+constexpr double kDeltaGammaMax = 5.0;
+constexpr long kLSetupFrequency = 100;
+
 int callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* rhs = static_cast<CvodeIntegrator::Rhs*>(user);
   (*rhs)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
@@ -74,6 +77,11 @@ bool CvodeIntegrator::start(double t0, const double* y0, std::string* error) {
     flag = CVodeSetLinearSolver(impl_->cvode, impl_->solver, impl_->matrix);
     if (flag != CV_SUCCESS) return *error = flagMessage("linear solver setup", flag), false;
     CVodeSetMaxNumSteps(impl_->cvode, 20000);
+    // The networks are small but dense LU dominates the cost: refactor the
+    // iteration matrix only when the step size changed a lot (measured in
+    // tests/bench/SimBench.cpp, see resources/calibration.md).
+    CVodeSetDeltaGammaMaxLSetup(impl_->cvode, kDeltaGammaMax);
+    CVodeSetLSetupFrequency(impl_->cvode, kLSetupFrequency);
     impl_->initialised = true;
   } else {
     impl_->rhsBefore = rhsEvaluations();
