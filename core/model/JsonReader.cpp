@@ -112,19 +112,20 @@ class LocatingBuilder {
   std::string errorMessage_;
 };
 
+// Optimal string alignment distance: insertions, deletions, substitutions
+// and swaps of neighbours ("edgse" -> "edges") cost 1 each.
 std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-  }
-  return row[b.size()];
+  return d[n][m];
 }
 
 std::string quoted(const char* key) {
@@ -322,6 +323,8 @@ std::string JsonReader::printable(std::string_view text, std::size_t maxLength) 
 }
 
 std::string JsonReader::closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+  // Long hostile keys would make the quadratic distance slow; no typo is that long.
+  if (word.size() > 64) return {};
   std::string best;
   std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
   for (const auto& c : candidates) {

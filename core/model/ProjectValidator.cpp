@@ -280,6 +280,7 @@ void ProjectValidator::checkConditions(std::size_t m) {
   const auto& k = mode.conditions;
   const std::string cp = "/modes/" + std::to_string(m) + "/conditions";
   const std::string modeName = "mode " + std::to_string(mode.number);
+  if (!trusted(cp)) return;  // read with problems: judging the rest would report consequences
   struct NamedBand {
     const char* key;
     const Band& band;
@@ -320,6 +321,7 @@ void ProjectValidator::checkActionsAgainstEdges(std::size_t m) {
   const Mode& mode = project_.modes[m];
   const auto& k = mode.conditions;
   const std::string cp = "/modes/" + std::to_string(m) + "/conditions";
+  if (!trusted(cp)) return;
   struct Subject {
     ComponentKind kind;
     ThermalAction action;
