@@ -12,4 +12,4 @@ add_library(tmsarch_sim STATIC
 target_include_directories(tmsarch_sim PUBLIC "${PROJECT_SOURCE_DIR}/core")
 target_link_libraries(tmsarch_sim
   PUBLIC tmsarch_hydraulics tmsarch_model
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense Eigen3::Eigen tmsarch_warnings)
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse Eigen3::Eigen tmsarch_warnings)

@@ -4,9 +4,22 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace tmsarch {
+namespace {
+
+// Refactor the iteration matrix only when the step size changed a lot or
+// every 100 steps (measured in tests/bench/SimBench.cpp).
+constexpr double kDeltaGammaMax = 5.0;
+constexpr long kLSetupFrequency = 100;
+
+}  // namespace
 
 struct CvodeIntegrator::Impl {
   int size = 0;
@@ -20,24 +33,56 @@ struct CvodeIntegrator::Impl {
   bool initialised = false;
   double rtol = 1e-5;
   long rhsBefore = 0, stepsBefore = 0;  // counters of earlier starts (CVodeReInit resets them)
+  long jacobianRhs = 0;                 // evaluations made by the coloured Jacobian
+
+  // Sparse Jacobian.
+  bool sparse = false;
+  bool patternChanged = false;
+  std::vector<int> colPtr, rowIdx;       // CSC structure
+  std::vector<std::vector<int>> groups;  // columns per colour
+  std::vector<double> work, fwork;
+
+  void freeLinearAlgebra() {
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    solver = nullptr;
+    matrix = nullptr;
+  }
+
+  static int callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    const double* y0 = N_VGetArrayPointer(y);
+    const double* f0 = N_VGetArrayPointer(fy);
+    sunindextype* ptr = SUNSparseMatrix_IndexPointers(jac);
+    sunindextype* idx = SUNSparseMatrix_IndexValues(jac);
+    double* data = SUNSparseMatrix_Data(jac);
+    for (std::size_t c = 0; c < self->colPtr.size(); ++c) ptr[c] = self->colPtr[c];
+    for (std::size_t k = 0; k < self->rowIdx.size(); ++k) idx[k] = self->rowIdx[k];
+    std::copy(y0, y0 + self->size, self->work.begin());
+    for (const auto& group : self->groups) {
+      for (int c : group) self->work[c] = y0[c] + increment(y0[c]);
+      self->rhs(t, self->work.data(), self->fwork.data());
+      ++self->jacobianRhs;
+      for (int c : group) {
+        const double inc = self->work[c] - y0[c];
+        for (int k = self->colPtr[c]; k < self->colPtr[c + 1]; ++k) {
+          const int r = self->rowIdx[k];
+          data[k] = (self->fwork[r] - f0[r]) / inc;
+        }
+        self->work[c] = y0[c];
+      }
+    }
+    return 0;
+  }
+
+  static double increment(double v) { return 1.5e-8 * std::max(1.0, std::abs(v)); }
 };
-
-namespace {
-
-constexpr double kDeltaGammaMax = 5.0;
-constexpr long kLSetupFrequency = 100;
-
-int callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* rhs = static_cast<CvodeIntegrator::Rhs*>(user);
-  (*rhs)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-  return 0;
-}
-
-std::string flagMessage(const char* what, int flag) {
-  return std::string("CVODE ") + what + " failed: " + CVodeGetReturnFlagName(flag);
-}
-
-}  // namespace
 
 CvodeIntegrator::CvodeIntegrator(int size, Rhs rhs, double relativeTolerance,
                                  const std::vector<double>& absoluteTolerance)
@@ -57,37 +102,90 @@ CvodeIntegrator::CvodeIntegrator(int size, Rhs rhs, double relativeTolerance,
 
 CvodeIntegrator::~CvodeIntegrator() {
   if (impl_->cvode) CVodeFree(&impl_->cvode);
-  if (impl_->solver) SUNLinSolFree(impl_->solver);
-  if (impl_->matrix) SUNMatDestroy(impl_->matrix);
+  impl_->freeLinearAlgebra();
   if (impl_->abstol) N_VDestroy(impl_->abstol);
   if (impl_->y) N_VDestroy(impl_->y);
   if (impl_->context) SUNContext_Free(&impl_->context);
   delete impl_;
 }
 
+void CvodeIntegrator::setSparsity(const SparsityPattern& pattern) {
+  Impl& m = *impl_;
+  const int n = m.size;
+  std::vector<int> colPtr{0}, rowIdx;
+  for (int c = 0; c < n; ++c) {
+    std::vector<int> rows = c < static_cast<int>(pattern.size()) ? pattern[c] : std::vector<int>{};
+    rows.push_back(c);
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    rowIdx.insert(rowIdx.end(), rows.begin(), rows.end());
+    colPtr.push_back(static_cast<int>(rowIdx.size()));
+  }
+  if (m.sparse && colPtr == m.colPtr && rowIdx == m.rowIdx) return;
+  m.colPtr = std::move(colPtr);
+  m.rowIdx = std::move(rowIdx);
+  // Greedy colouring: a column joins the first group none of whose columns
+  // shares a row with it.
+  m.groups.clear();
+  std::vector<std::vector<char>> rowTaken;
+  for (int c = 0; c < n; ++c) {
+    std::size_t g = 0;
+    for (; g < m.groups.size(); ++g) {
+      bool clash = false;
+      for (int k = m.colPtr[c]; k < m.colPtr[c + 1] && !clash; ++k) clash = rowTaken[g][m.rowIdx[k]];
+      if (!clash) break;
+    }
+    if (g == m.groups.size()) {
+      m.groups.emplace_back();
+      rowTaken.emplace_back(n, 0);
+    }
+    m.groups[g].push_back(c);
+    for (int k = m.colPtr[c]; k < m.colPtr[c + 1]; ++k) rowTaken[g][m.rowIdx[k]] = 1;
+  }
+  m.work.assign(n, 0.0);
+  m.fwork.assign(n, 0.0);
+  m.sparse = true;
+  m.patternChanged = true;
+}
+
 bool CvodeIntegrator::start(double t0, const double* y0, std::string* error) {
-  double* y = N_VGetArrayPointer(impl_->y);
-  for (int i = 0; i < impl_->size; ++i) y[i] = y0[i];
+  Impl& m = *impl_;
+  double* y = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < m.size; ++i) y[i] = y0[i];
+  auto fail = [&](const char* what, int flag) {
+    *error = std::string("CVODE ") + what + " failed: " + CVodeGetReturnFlagName(flag);
+    return false;
+  };
   int flag;
-  if (!impl_->initialised) {
-    flag = CVodeInit(impl_->cvode, callback, t0, impl_->y);
-    if (flag != CV_SUCCESS) return *error = flagMessage("init", flag), false;
-    CVodeSetUserData(impl_->cvode, &impl_->rhs);
-    CVodeSVtolerances(impl_->cvode, impl_->rtol, impl_->abstol);
-    flag = CVodeSetLinearSolver(impl_->cvode, impl_->solver, impl_->matrix);
-    if (flag != CV_SUCCESS) return *error = flagMessage("linear solver setup", flag), false;
-    CVodeSetMaxNumSteps(impl_->cvode, 20000);
-    // The networks are small but dense LU dominates the cost: refactor the
-    // iteration matrix only when the step size changed a lot (measured in
-    // tests/bench/SimBench.cpp, see resources/calibration.md).
-    CVodeSetDeltaGammaMaxLSetup(impl_->cvode, kDeltaGammaMax);
-    CVodeSetLSetupFrequency(impl_->cvode, kLSetupFrequency);
-    impl_->initialised = true;
+  if (!m.initialised) {
+    flag = CVodeInit(m.cvode, Impl::callback, t0, m.y);
+    if (flag != CV_SUCCESS) return fail("init", flag);
+    CVodeSetUserData(m.cvode, impl_);
+    CVodeSVtolerances(m.cvode, m.rtol, m.abstol);
+    CVodeSetMaxNumSteps(m.cvode, 20000);
+    CVodeSetDeltaGammaMaxLSetup(m.cvode, kDeltaGammaMax);
+    CVodeSetLSetupFrequency(m.cvode, kLSetupFrequency);
+    if (!m.sparse) {
+      flag = CVodeSetLinearSolver(m.cvode, m.solver, m.matrix);
+      if (flag != CV_SUCCESS) return fail("linear solver setup", flag);
+    }
+    m.initialised = true;
   } else {
-    impl_->rhsBefore = rhsEvaluations();
-    impl_->stepsBefore = steps();
-    flag = CVodeReInit(impl_->cvode, t0, impl_->y);
-    if (flag != CV_SUCCESS) return *error = flagMessage("reinit", flag), false;
+    m.rhsBefore = rhsEvaluations();
+    m.stepsBefore = steps();
+    m.jacobianRhs = 0;
+    flag = CVodeReInit(m.cvode, t0, m.y);
+    if (flag != CV_SUCCESS) return fail("reinit", flag);
+  }
+  if (m.sparse && m.patternChanged) {
+    m.freeLinearAlgebra();
+    m.matrix = SUNSparseMatrix(m.size, m.size, static_cast<sunindextype>(m.rowIdx.size()), CSC_MAT, m.context);
+    m.solver = SUNLinSol_KLU(m.y, m.matrix, m.context);
+    if (!m.matrix || !m.solver) return *error = "cannot create the KLU sparse solver", false;
+    flag = CVodeSetLinearSolver(m.cvode, m.solver, m.matrix);
+    if (flag != CV_SUCCESS) return fail("sparse linear solver setup", flag);
+    CVodeSetJacFn(m.cvode, Impl::jacobian);
+    m.patternChanged = false;
   }
   return true;
 }
@@ -97,7 +195,8 @@ bool CvodeIntegrator::advance(double tout, double* y, std::string* error) {
   double reached = 0;
   const int flag = CVode(impl_->cvode, tout, impl_->y, &reached, CV_NORMAL);
   if (flag < 0) {
-    *error = flagMessage("step", flag) + " at t = " + std::to_string(reached) + " s";
+    *error =
+        std::string("CVODE step failed: ") + CVodeGetReturnFlagName(flag) + " at t = " + std::to_string(reached) + " s";
     return false;
   }
   const double* src = N_VGetArrayPointer(impl_->y);
@@ -109,13 +208,40 @@ long CvodeIntegrator::rhsEvaluations() const {
   long f = 0, fls = 0;
   CVodeGetNumRhsEvals(impl_->cvode, &f);
   CVodeGetNumLinRhsEvals(impl_->cvode, &fls);
-  return impl_->rhsBefore + f + fls;
+  return impl_->rhsBefore + f + fls + impl_->jacobianRhs;
 }
 
 long CvodeIntegrator::steps() const {
   long n = 0;
   CVodeGetNumSteps(impl_->cvode, &n);
   return impl_->stepsBefore + n;
+}
+
+int CvodeIntegrator::colours() const {
+  return impl_->sparse ? static_cast<int>(impl_->groups.size()) : 0;
+}
+
+SparsityPattern detectSparsity(const CvodeIntegrator::Rhs& rhs, double t,
+                               const std::vector<std::vector<double>>& basePoints, int firstIgnoredRow) {
+  if (basePoints.empty()) return {};
+  const int n = static_cast<int>(basePoints.front().size());
+  std::vector<std::vector<char>> depends(n, std::vector<char>(n, 0));
+  std::vector<double> f0(n), f1(n), y(n);
+  for (const auto& base : basePoints) {
+    rhs(t, base.data(), f0.data());
+    for (int c = 0; c < n; ++c) {
+      y = base;
+      y[c] += 1.0;
+      rhs(t, y.data(), f1.data());
+      for (int r = 0; r < std::min(n, firstIgnoredRow); ++r)
+        if (f1[r] != f0[r]) depends[c][r] = 1;
+    }
+  }
+  SparsityPattern pattern(n);
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r)
+      if (depends[c][r]) pattern[c].push_back(r);
+  return pattern;
 }
 
 }  // namespace tmsarch

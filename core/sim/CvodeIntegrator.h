@@ -6,10 +6,18 @@
 
 namespace tmsarch {
 
-// CVODE (BDF, Newton, dense direct linear solver with a difference-quotient
-// Jacobian) behind a small interface: advance to the next sample time with
-// the stop time set there, so that inputs that change at samples are never
-// stepped across; reinitialise after a mode switch.
+// Column sparsity of a Jacobian: pattern[c] = sorted rows r whose derivative
+// with respect to state c may be nonzero.
+using SparsityPattern = std::vector<std::vector<int>>;
+
+// CVODE (BDF, Newton) behind a small interface: advance to the next sample
+// time with the stop time set there, so that inputs that change at samples
+// are never stepped across; restart after a mode switch.
+//
+// Linear solver: dense with CVODE's difference-quotient Jacobian, or, after
+// setSparsity(), KLU with a difference-quotient Jacobian over column groups
+// that share no row (Curtis-Powell-Reid colouring), which costs a handful
+// of right-hand-side evaluations instead of one per state.
 class CvodeIntegrator {
  public:
   using Rhs = std::function<void(double t, const double* y, double* ydot)>;
@@ -19,17 +27,29 @@ class CvodeIntegrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
+  // Takes effect at the next start(). Diagonal entries are added.
+  void setSparsity(const SparsityPattern& pattern);
   // Starts (or restarts after a discontinuity) at t0 from y0.
   bool start(double t0, const double* y0, std::string* error);
   // Integrates to tout; y receives the state there.
   bool advance(double tout, double* y, std::string* error);
 
-  long rhsEvaluations() const;  // including those of the difference-quotient Jacobian
+  long rhsEvaluations() const;  // including those of the difference-quotient Jacobians
   long steps() const;
+  int colours() const;  // column groups of the sparse Jacobian (0 when dense)
+
+  struct Impl;
 
  private:
-  struct Impl;
   Impl* impl_;
 };
+
+// Rows each state influences, found by perturbing one state at a time from
+// each of the given base points: a row whose value changes at all depends on
+// that column (the right-hand side is deterministic, so unchanged means
+// independent at those points). Rows from `firstIgnoredRow` on are left out
+// (integrals that feed back into nothing).
+SparsityPattern detectSparsity(const CvodeIntegrator::Rhs& rhs, double t,
+                               const std::vector<std::vector<double>>& basePoints, int firstIgnoredRow);
 
 }  // namespace tmsarch

@@ -83,10 +83,10 @@ class ScenarioRun {
 
     std::vector<double> abstol(total, project_.parameters.absolute_tolerance_K);
     for (int i = n; i < total; ++i) abstol[i] = 1.0;  // joules
-    CvodeIntegrator integrator(
-        total, [this, n](double t, const double* s, double* ds) { model_.rhs(t, s, ds, ds + n); },
-        project_.parameters.relative_tolerance, abstol);
+    const CvodeIntegrator::Rhs rhs = [this, n](double t, const double* s, double* ds) { model_.rhs(t, s, ds, ds + n); };
+    CvodeIntegrator integrator(total, rhs, project_.parameters.relative_tolerance, abstol);
     std::string error;
+    configureSolver(integrator, rhs, 0.0, y, n);
     if (!integrator.start(0.0, y.data(), &error)) throw SimulationFailure(error);
 
     PiController cabinPi(control.cabin_kp_per_K, control.cabin_ti_s);
@@ -107,6 +107,7 @@ class ScenarioRun {
         if (next != current) {
           current = next;
           enterMode(current);
+          configureSolver(integrator, rhs, t, y, n);
           if (!integrator.start(t, y.data(), &error)) throw SimulationFailure(error);
           switchTime = t;
           r.modesVisited.push_back(plant_.modes[current].mode);
@@ -189,6 +190,18 @@ class ScenarioRun {
     }
     model_.setMode(plantMode, *h);
     currentHydraulics_ = &*h;
+  }
+
+  // The Jacobian's sparsity changes with the flows: detect it at the
+  // current state and at a shifted one (so that no dependency hides behind
+  // an equal temperature), with the compressor on so that the heat pump's
+  // couplings are seen.
+  void configureSolver(CvodeIntegrator& integrator, const CvodeIntegrator::Rhs& rhs, double t,
+                       const std::vector<double>& y, int n) {
+    std::vector<double> shifted = y;
+    for (int i = 0; i < n; ++i) shifted[i] += 3.0 + 2.0 * std::sin(1.7 * i);
+    model_.setCompressorDuty(1.0);
+    integrator.setSparsity(detectSparsity(rhs, t, {y, shifted}, n));
   }
 
   // Heat the cycle delivers for the mode's purpose: the condenser's in

@@ -38,6 +38,33 @@ double exchange(double ua, double c, bool flowing, double tSource, double tIn, d
 
 }  // namespace
 
+ThermalModel::DeviceParameters ThermalModel::readParameters(const Component& c) {
+  DeviceParameters p;
+  auto read = [&](const char* name, double* value) {
+    if (findKindParameter(c.kind, name)) *value = c.param(name);
+  };
+  read("voltage_V", &p.voltage_V);
+  read("r25_mOhm", &p.r25_mOhm);
+  read("beta_K", &p.beta_K);
+  read("plate_ua_W_per_K", &p.plate_ua_W_per_K);
+  read("motor_ua_W_per_K", &p.motor_ua_W_per_K);
+  read("controller_ua_W_per_K", &p.controller_ua_W_per_K);
+  read("motor_loss_share", &p.motor_loss_share);
+  read("controller_loss_share", &p.controller_loss_share);
+  read("blower_kg_per_s", &p.blower_kg_per_s);
+  read("fresh_air_share", &p.fresh_air_share);
+  read("hx_ua_W_per_K", &p.hx_ua_W_per_K);
+  read("envelope_ua_W_per_K", &p.envelope_ua_W_per_K);
+  read("envelope_ua_per_kmh", &p.envelope_ua_per_kmh);
+  read("occupant_W", &p.occupant_W);
+  read("ua_120kmh_W_per_K", &p.ua_120kmh_W_per_K);
+  read("ua_standstill_W_per_K", &p.ua_standstill_W_per_K);
+  read("power_W", &p.power_W);
+  read("heat_W", &p.heat_W);
+  read("ua_W_per_K", &p.ua_W_per_K);
+  return p;
+}
+
 ThermalModel::ThermalModel(const Project& project, const PlantNetwork& plant, const Scenario& scenario,
                            const DriveCycle& cycle)
     : project_(project),
@@ -83,7 +110,7 @@ ThermalModel::ThermalModel(const Project& project, const PlantNetwork& plant, co
   const double airCapacity = par.vehicle.air_density_kg_per_m3 * kAirCp;
   for (std::size_t c = 0; c < project.components.size(); ++c) {
     const Component& comp = project.components[c];
-    Device d{comp.kind, static_cast<int>(c), elementOfComponent[c], -1};
+    Device d{comp.kind, static_cast<int>(c), elementOfComponent[c], -1, readParameters(comp)};
     switch (comp.kind) {
       case ComponentKind::Battery:
         d.state = stateCount_++;
@@ -109,6 +136,11 @@ ThermalModel::ThermalModel(const Project& project, const PlantNetwork& plant, co
       default: break;
     }
     devices_.push_back(d);
+  }
+  for (Device& d : devices_) {
+    if (d.kind == ComponentKind::Battery && totalBatteryCapacity_ > 0)
+      d.p.capacityShare = project.components[d.component].param("capacity_kWh") / totalBatteryCapacity_;
+    drivetrains_ += d.kind == ComponentKind::Drivetrain;
   }
   lossUa_.resize(stateCount_, 0.0);
   heat_.assign(stateCount_, 0.0);
@@ -316,13 +348,11 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
 
   const double batteryPower =
       load.batteryTraction_W + par.vehicle.aux_load_W + compressor + pumpPower_ + fanPower_ + heaterPower_;
-  int drivetrains = 0;
-  for (const Device& d : devices_) drivetrains += d.kind == ComponentKind::Drivetrain;
 
   double batteryHeat = 0, batteryWeighted = 0, dtMax = -1e300, cabin = ambient, interior = ambient;
   bool haveCabin = false;
   for (const Device& d : devices_) {
-    const Component& comp = project_.components[d.component];
+    const DeviceParameters& dp = d.p;
     const int e = d.element;
     const int cell = e >= 0 ? cellStart_[e] : -1;
     const bool flows = e >= 0 && flowing_[e];
@@ -333,12 +363,11 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
     switch (d.kind) {
       case ComponentKind::Battery: {
         const double tb = y[d.state];
-        const double share = totalBatteryCapacity_ > 0 ? comp.param("capacity_kWh") / totalBatteryCapacity_ : 1.0;
-        const double current = batteryPower * share / comp.param("voltage_V");
-        const double r =
-            comp.param("r25_mOhm") * 1e-3 * std::exp(comp.param("beta_K") * (1.0 / (tb + kKelvin) - 1.0 / 298.15));
+        const double share = dp.capacityShare;
+        const double current = batteryPower * share / dp.voltage_V;
+        const double r = dp.r25_mOhm * 1e-3 * std::exp(dp.beta_K * (1.0 / (tb + kKelvin) - 1.0 / 298.15));
         const double joule = current * current * r;
-        toCoolant = e >= 0 ? exchange(comp.param("plate_ua_W_per_K"), c, flows, tb, tIn, tEl) : 0.0;
+        toCoolant = e >= 0 ? exchange(dp.plate_ua_W_per_K, c, flows, tb, tIn, tEl) : 0.0;
         heat[d.state] += joule - toCoolant;
         boundary(joule);
         batteryHeat += joule;
@@ -346,24 +375,24 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
         break;
       }
       case ComponentKind::Drivetrain: {
-        const double loss = load.drivetrainLoss_W / drivetrains;
+        const double loss = load.drivetrainLoss_W / drivetrains_;
         const double tm = y[d.state], tc = y[d.state + 1];
-        const double qm = e >= 0 ? comp.param("motor_ua_W_per_K") * (tm - tEl) : 0.0;
-        const double qc = e >= 0 ? comp.param("controller_ua_W_per_K") * (tc - tEl) : 0.0;
-        heat[d.state] += loss * comp.param("motor_loss_share") - qm;
-        heat[d.state + 1] += loss * comp.param("controller_loss_share") - qc;
-        boundary(loss * (comp.param("motor_loss_share") + comp.param("controller_loss_share")));
+        const double qm = e >= 0 ? dp.motor_ua_W_per_K * (tm - tEl) : 0.0;
+        const double qc = e >= 0 ? dp.controller_ua_W_per_K * (tc - tEl) : 0.0;
+        heat[d.state] += loss * dp.motor_loss_share - qm;
+        heat[d.state + 1] += loss * dp.controller_loss_share - qc;
+        boundary(loss * (dp.motor_loss_share + dp.controller_loss_share));
         toCoolant = qm + qc;
         dtMax = std::max({dtMax, tm, tc});
         break;
       }
       case ComponentKind::CabinHx: {
         const double ta = y[d.state], ti = y[d.state + 1];
-        const double blower = cabinOn_ ? comp.param("blower_kg_per_s") : 0.0;
-        const double fresh = comp.param("fresh_air_share");
+        const double blower = cabinOn_ ? dp.blower_kg_per_s : 0.0;
+        const double fresh = dp.fresh_air_share;
         const double cAir = blower * kAirCp;
         const double tMix = (1.0 - fresh) * ta + fresh * ambient;
-        const double ua = comp.param("hx_ua_W_per_K");
+        const double ua = dp.hx_ua_W_per_K;
         double toAir = 0;
         if (cAir > 0 && e >= 0) {
           if (flows) {
@@ -375,9 +404,8 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
         }
         toCoolant = -toAir;
         const double freshAir = blower * fresh * kAirCp * (ambient - ta);
-        const double envelope =
-            (comp.param("envelope_ua_W_per_K") + comp.param("envelope_ua_per_kmh") * v * 3.6) * (ambient - ta);
-        const double occupant = driving_ && cabinOn_ ? comp.param("occupant_W") : 0.0;
+        const double envelope = (dp.envelope_ua_W_per_K + dp.envelope_ua_per_kmh * v * 3.6) * (ambient - ta);
+        const double occupant = driving_ && cabinOn_ ? dp.occupant_W : 0.0;
         const double solar = scenario_.solar_W;
         const double toInterior = kInteriorToAir_W_per_K * (ta - ti);
         heat[d.state] += toAir + freshAir + envelope + occupant - toInterior;
@@ -394,10 +422,8 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
         break;
       }
       case ComponentKind::Radiator: {
-        const double ram =
-            (comp.param("ua_120kmh_W_per_K") - comp.param("ua_standstill_W_per_K")) * v / kReferenceSpeed_mps;
-        const double ua =
-            std::max(0.0, ram) + (inActiveGroup_[d.component] ? comp.param("ua_standstill_W_per_K") : 0.0);
+        const double ram = (dp.ua_120kmh_W_per_K - dp.ua_standstill_W_per_K) * v / kReferenceSpeed_mps;
+        const double ua = std::max(0.0, ram) + (inActiveGroup_[d.component] ? dp.ua_standstill_W_per_K : 0.0);
         toCoolant = e >= 0 ? exchange(ua, c, flows, ambient, tIn, tEl) : 0.0;
         boundary(toCoolant);
         break;
@@ -410,14 +436,14 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
         break;
       case ComponentKind::Heater:
         if (flows && inActiveGroup_[d.component]) {
-          toCoolant = comp.param("power_W");
+          toCoolant = dp.power_W;
           boundary(toCoolant);
         }
         break;
       case ComponentKind::HeatSource: {
-        const double source = comp.param("heat_W");
+        const double source = dp.heat_W;
         const double tm = y[d.state];
-        toCoolant = e >= 0 ? comp.param("ua_W_per_K") * (tm - tEl) : 0.0;
+        toCoolant = e >= 0 ? dp.ua_W_per_K * (tm - tEl) : 0.0;
         heat[d.state] += source - toCoolant;
         boundary(source);
         break;

@@ -61,11 +61,37 @@ class ThermalModel {
   const std::vector<double>& capacities() const { return capacity_; }
 
  private:
+  // Component parameters the right-hand side needs, read once: the
+  // component's map lookups would dominate the evaluation otherwise. Named
+  // as in ComponentKinds; zero where the kind has no such parameter.
+  struct DeviceParameters {
+    double capacityShare = 1;  // battery: share of the pack capacity
+    double voltage_V = 0;
+    double r25_mOhm = 0;
+    double beta_K = 0;
+    double plate_ua_W_per_K = 0;
+    double motor_ua_W_per_K = 0;
+    double controller_ua_W_per_K = 0;
+    double motor_loss_share = 0;
+    double controller_loss_share = 0;
+    double blower_kg_per_s = 0;
+    double fresh_air_share = 0;
+    double hx_ua_W_per_K = 0;
+    double envelope_ua_W_per_K = 0;
+    double envelope_ua_per_kmh = 0;
+    double occupant_W = 0;
+    double ua_120kmh_W_per_K = 0;
+    double ua_standstill_W_per_K = 0;
+    double power_W = 0;
+    double heat_W = 0;
+    double ua_W_per_K = 0;
+  };
   struct Device {
     ComponentKind kind;
     int component;
     int element;  // the coolant element it exchanges with (-1: not in the plant)
     int state;    // first device state, -1 when it has none
+    DeviceParameters p;
   };
   struct Mixing {  // a node's temperature = sum w * T[cell]
     std::vector<std::pair<int, double>> terms;
@@ -76,6 +102,7 @@ class ThermalModel {
     std::vector<std::pair<int, double>> compensation;  // flowing cells that supply the heat, with shares
   };
 
+  static DeviceParameters readParameters(const Component& component);
   double inflowTemperature(int element, const double* y, const std::vector<double>& nodeT) const;
   void devices(double t, const double* y, const std::vector<double>& nodeT, double* heat, double* quad,
                ThermalOutputs* out) const;
@@ -92,6 +119,7 @@ class ThermalModel {
   std::vector<double> lossUa_;              // per cell, to ambient
   std::vector<Device> devices_;
   double totalBatteryCapacity_ = 0;
+  int drivetrains_ = 0;
 
   // Per mode.
   std::vector<double> flow_;       // per element, signed
