@@ -1,0 +1,22 @@
+# Qt Test programs of the desktop application; they drive the real widgets
+# with mouse and keyboard events on the offscreen platform.
+function(tmsarch_add_qttest name)
+  add_executable(${name} ${name}.cpp UiTestSupport.h UiTestSupport.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE tmsarch_ui Qt6::Test tmsarch_warnings)
+  target_compile_definitions(${name} PRIVATE
+    TMSARCH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    TMSARCH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120 LABELS ui)
+endfunction()
+
+tmsarch_add_qttest(test_ui_document)
+tmsarch_add_qttest(test_ui_mode_editor)
+tmsarch_add_qttest(test_ui_scenarios)
+tmsarch_add_qttest(test_ui_study)
+
+# The PDF report library's tests (ui/report).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt")
+  add_subdirectory(report)
+endif()

@@ -1,0 +1,198 @@
+// The mode editor driven like a user: keyboard shortcuts add a mode, mouse
+// drags on the canvas draw its heat transfers, Ctrl+Z / Ctrl+Shift+Z undo
+// and redo, a click and Delete remove one, and the mode survives saving
+// and reopening. Also the conditions form, the component library and the
+// unsaved-changes prompt.
+#include <QCheckBox>
+#include <QGraphicsView>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "UiTestSupport.h"
+#include "components/ComponentLibraryEditor.h"
+#include "document/ProjectDocument.h"
+#include "main/MainWindow.h"
+#include "main/RecentFiles.h"
+#include "modes/ConstraintGraphScene.h"
+#include "modes/ModeConditionsForm.h"
+#include "modes/ModeEditor.h"
+#include "widgets/DiagnosticList.h"
+#include "widgets/ZoomableGraphicsView.h"
+
+using namespace tmsarch;
+using namespace tmsarch::ui;
+
+namespace {
+
+int idx(const Project& p, const char* id) {
+  return p.componentIndex(id);
+}
+
+}  // namespace
+
+class ModeEditorTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { test::isolateSettings(); }
+
+  void drawModeByDraggingUndoRedoSaveAndReopen() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.tabs()->setCurrentIndex(MainWindow::ModesTab);
+    ModeEditor* editor = w.modeEditor();
+    const Project& p = w.document()->project();
+    const std::size_t modesBefore = p.modes.size();
+
+    // Ctrl+Shift+M adds an empty mode after the current one (mode 1).
+    QTest::keyClick(&w, Qt::Key_M, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(p.modes.size(), modesBefore + 1);
+    QCOMPARE(editor->currentMode(), 1);
+    QCOMPARE(p.modes[1].number, 14);
+    QVERIFY(p.modes[1].edges.empty());
+    QVERIFY(!editor->problems()->isHidden());  // an empty mode is reported next to the canvas
+
+    ConstraintGraphScene* scene = editor->scene();
+    ZoomableGraphicsView* view = editor->view();
+    const int lcc = idx(p, "LCC"), cab = idx(p, "CAB"), rad1 = idx(p, "RAD1"), chl = idx(p, "CHL");
+    test::dragInView(view, scene->nodePosition(lcc), scene->nodePosition(cab));
+    QCOMPARE(p.modes[1].edges, (std::vector<HeatTransfer>{{lcc, cab}}));
+    test::dragInView(view, scene->nodePosition(rad1), scene->nodePosition(chl));
+    const std::vector<HeatTransfer> both{{lcc, cab}, {rad1, chl}};
+    QCOMPARE(p.modes[1].edges, both);
+    QCOMPARE(scene->heatTransferCount(), 2);
+
+    // A drag that ends on its start node or repeats an edge adds nothing.
+    const int steps = w.document()->undoStack()->count();
+    test::dragInView(view, scene->nodePosition(lcc), scene->nodePosition(lcc) + QPointF(5, 5));
+    test::dragInView(view, scene->nodePosition(lcc), scene->nodePosition(cab));
+    QCOMPARE(w.document()->undoStack()->count(), steps);
+    QCOMPARE(p.modes[1].edges, both);
+
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(p.modes[1].edges, (std::vector<HeatTransfer>{{lcc, cab}}));
+    QCOMPARE(scene->heatTransferCount(), 1);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(p.modes[1].edges, both);
+    QCOMPARE(scene->heatTransferCount(), 2);
+
+    // Click the middle of LCC -> CAB to select it, then Delete.
+    const QPointF middle = (scene->nodePosition(lcc) + scene->nodePosition(cab)) / 2;
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, view->mapFromScene(middle));
+    QCOMPARE(scene->selectedHeatTransfers(), (std::vector<int>{0}));
+    QTest::keyClick(view->viewport(), Qt::Key_Delete);
+    QCOMPARE(p.modes[1].edges, (std::vector<HeatTransfer>{{rad1, chl}}));
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(p.modes[1].edges, both);
+    // Two groups {LCC,CAB} and {RAD1,CHL}, each with a pump: nothing to report.
+    QVERIFY(w.document()->diagnosticsUnder("/modes/1").empty());
+    QVERIFY(editor->problems()->isHidden());
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath("drawn.json");
+    QVERIFY(w.isWindowModified());
+    QVERIFY(w.saveProjectTo(path));
+    QVERIFY(!w.isWindowModified());
+    QCOMPARE(w.recentFiles()->files().front(), path);
+
+    MainWindow reopened;
+    QVERIFY(reopened.openProject(path));
+    const Project& q = reopened.document()->project();
+    QCOMPARE(q.modes.size(), modesBefore + 1);
+    QCOMPARE(q.modes[1].number, 14);
+    QCOMPARE(q.modes[1].edges, both);
+    reopened.modeEditor()->setCurrentMode(1);
+    QCOMPARE(reopened.modeEditor()->scene()->heatTransferCount(), 2);
+  }
+
+  void conditionsFormEditIsOneUndoableStep() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    ModeConditionsForm* form = w.modeEditor()->conditionsForm();
+    const std::string before = w.document()->project().modes[0].name;
+    QLineEdit* name = form->nameEdit();
+    name->setFocus();
+    name->selectAll();
+    QTest::keyClicks(name, "heat everything");
+    QTest::keyClick(name, Qt::Key_Return);
+    QCOMPARE(w.document()->project().modes[0].name, std::string("heat everything"));
+    QCOMPARE(w.modeEditor()->modeList()->item(0)->text(), QString("Mode 1 — heat everything"));
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->project().modes[0].name, before);
+  }
+
+  void duplicateAndRemoveMode() {
+    MainWindow w;
+    ModeEditor* editor = w.modeEditor();
+    const Project& p = w.document()->project();
+    editor->setCurrentMode(2);
+    editor->duplicateModeAction()->trigger();
+    QCOMPARE(p.modes.size(), std::size_t{14});
+    QCOMPARE(p.modes[3].edges, p.modes[2].edges);
+    QCOMPARE(p.modes[3].number, 14);
+    QCOMPARE(p.modes[3].name, p.modes[2].name + " (copy)");
+    QCOMPARE(editor->currentMode(), 3);
+    editor->removeModeAction()->trigger();
+    QCOMPARE(p.modes.size(), std::size_t{13});
+    QVERIFY(p == defaultProject());
+  }
+
+  void componentLibraryAddsAComponentWithAPump() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.tabs()->setCurrentIndex(MainWindow::ComponentsTab);
+    ComponentLibraryEditor* lib = w.componentEditor();
+    lib->addComponentAction()->trigger();
+    const Project& p = w.document()->project();
+    QCOMPARE(p.components.size(), std::size_t{8});
+    QCOMPARE(lib->currentComponent(), 7);
+    QLineEdit* id = lib->idEdit();
+    id->setFocus();
+    id->selectAll();
+    QTest::keyClicks(id, "INV");
+    QTest::keyClick(id, Qt::Key_Return);
+    QCOMPARE(p.components[7].id, std::string("INV"));
+    QTest::mouseClick(lib->pumpCheck(), Qt::LeftButton);
+    QVERIFY(p.components[7].pump.has_value());
+    QCOMPARE(p.pumpPriority.back(), std::string("INV"));
+    // The new component is a node of the mode canvas.
+    w.modeEditor()->setCurrentMode(0);
+    test::dragInView(w.modeEditor()->view(), w.modeEditor()->scene()->nodePosition(7),
+                     w.modeEditor()->scene()->nodePosition(idx(p, "RAD2")));
+    QCOMPARE(p.modes[0].edges.back(), (HeatTransfer{7, idx(p, "RAD2")}));
+  }
+
+  void unsavedChangesPromptGuardsNewProject() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.document()->edit("name", [](Project& p) { p.name = "changed"; });
+    int asked = 0;
+    w.setUnsavedChangesPrompt([&] {
+      ++asked;
+      return QMessageBox::Cancel;
+    });
+    QVERIFY(!w.maybeSave());
+    QCOMPARE(asked, 1);
+    QCOMPARE(w.document()->project().name, std::string("changed"));
+    w.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    QVERIFY(w.maybeSave());
+    QTemporaryDir dir;
+    QVERIFY(w.saveProjectTo(dir.filePath("a.json")));
+    w.setUnsavedChangesPrompt([&] {
+      ++asked;
+      return QMessageBox::Cancel;
+    });
+    QVERIFY(w.maybeSave());  // nothing unsaved: no question
+    QCOMPARE(asked, 1);
+  }
+};
+
+QTEST_MAIN(ModeEditorTest)
+#include "test_ui_mode_editor.moc"

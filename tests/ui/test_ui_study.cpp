@@ -1,0 +1,295 @@
+// A study run from the GUI on a tiny project (5 sequences, two 60 s
+// scenarios): results fill the table, the Pareto chart and the
+// architecture view; the event loop never stalls; a click on a Pareto point
+// selects that architecture in the table and the view; the mode selector
+// greys closed valves; a running study cancels promptly; reports export.
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+
+#include "UiTestSupport.h"
+#include "document/ProjectDocument.h"
+#include "main/MainWindow.h"
+#include "results/ArchitectureScene.h"
+#include "results/ArchitectureTableModel.h"
+#include "results/ArchitectureTablePanel.h"
+#include "results/ArchitectureViewPanel.h"
+#include "results/ParetoChart.h"
+#include "results/TimeSeriesPanel.h"
+#include "study/StudyProgressPanel.h"
+#include "study/StudyResults.h"
+#include "study/StudyRunner.h"
+
+using namespace tmsarch;
+using namespace tmsarch::ui;
+
+namespace {
+
+// Longest gap between ticks of a 5 ms timer while it runs: how long the GUI
+// thread was kept from its event loop.
+class StallProbe : public QObject {
+ public:
+  StallProbe() {
+    timer_.setInterval(5);
+    connect(&timer_, &QTimer::timeout, this, [this] { worst_ = std::max(worst_, clock_.restart()); });
+    clock_.start();
+    timer_.start();
+  }
+  qint64 worst_ms() const { return worst_; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 worst_ = 0;
+};
+
+void useProject(MainWindow& w, const Project& p) {
+  w.document()->edit("tiny study", [&](Project& q) { q = p; });
+}
+
+}  // namespace
+
+class StudyTest : public QObject {
+  Q_OBJECT
+ private:
+  MainWindow* window_ = nullptr;
+  qint64 worstStall_ms_ = 0;
+
+ private slots:
+  void initTestCase() {
+    test::isolateSettings();
+    window_ = new MainWindow;
+    window_->setQuietErrors(true);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    window_->tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    useProject(*window_, test::tinyStudyProject(5));
+  }
+
+  void cleanupTestCase() {
+    delete window_;
+    qInfo("worst event-loop stall during the study: %lld ms", static_cast<long long>(worstStall_ms_));
+  }
+
+  void runFillsResultsWithoutStallingTheEventLoop() {
+    MainWindow& w = *window_;
+    QSignalSpy arrived(w.runner(), &StudyRunner::architectureDone);
+    QSignalSpy finished(w.runner(), &StudyRunner::finished);
+    QSignalSpy failed(w.runner(), &StudyRunner::failed);
+    StallProbe probe;
+    QTest::keyClick(&w, Qt::Key_F5);  // Study > Run Study
+    QVERIFY(w.runner()->isRunning());
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY(finished.wait(90000));
+    worstStall_ms_ = probe.worst_ms();
+    QCOMPARE(failed.count(), 0);
+    QVERIFY2(worstStall_ms_ < 100, qPrintable(QString("event loop stalled %1 ms").arg(worstStall_ms_)));
+
+    const auto result = finished.takeFirst().at(0).value<std::shared_ptr<const StudyResult>>();
+    QVERIFY(!result->cancelled);
+    QVERIFY(!result->architectures.empty());
+    // Every architecture arrived on its own before the end, then the final
+    // list replaced them (same ids).
+    QCOMPARE(arrived.count(), static_cast<int>(result->architectures.size()));
+    QCOMPARE(w.results()->count(), static_cast<int>(result->architectures.size()));
+    QCOMPARE(w.architectureTable()->table()->model()->rowCount(), w.results()->count());
+    QVERIFY(w.runAction()->isEnabled());
+    QProgressBar* simulate = w.progressPanel()->bar("simulate");
+    QVERIFY(simulate);
+    QVERIFY(simulate->maximum() > 0);
+    QCOMPARE(simulate->value(), simulate->maximum());
+    // The front drawn is the study's front (same axes as the study's).
+    std::vector<int> studyFront;
+    for (int r = 0; r < w.results()->count(); ++r)
+      if (w.results()->at(r)->pareto) studyFront.push_back(r);
+    QVERIFY(!studyFront.empty());
+    QCOMPARE(w.paretoChart()->frontRows(), studyFront);
+    // The window starts on the first Pareto architecture.
+    QCOMPARE(w.selection()->current(), studyFront.front());
+  }
+
+  void tableSortsByNumbers() {
+    MainWindow& w = *window_;
+    QTableView* table = w.architectureTable()->table();
+    table->sortByColumn(ArchitectureTableModel::Factor, Qt::DescendingOrder);
+    double previous = 1e300;
+    for (int r = 0; r < table->model()->rowCount(); ++r) {
+      const double v = table->model()->index(r, ArchitectureTableModel::Factor).data(Qt::UserRole).toDouble();
+      QVERIFY(v <= previous);
+      previous = v;
+    }
+    table->sortByColumn(ArchitectureTableModel::Id, Qt::AscendingOrder);
+    w.architectureTable()->paretoOnly()->setChecked(true);
+    int front = 0;
+    for (int r = 0; r < w.results()->count(); ++r) front += w.results()->at(r)->pareto ? 1 : 0;
+    QCOMPARE(table->model()->rowCount(), front);
+    w.architectureTable()->paretoOnly()->setChecked(false);
+  }
+
+  void clickingAParetoPointSelectsItInTableAndView() {
+    MainWindow& w = *window_;
+    ParetoChart* chart = w.paretoChart();
+    // Complexity against weighted energy: every simulated architecture has a point.
+    chart->setAxes(StudyMetric::ComplexityFactor, StudyMetric::WeightedEnergy);
+    const std::vector<int> rows = chart->plottedRows();
+    QVERIFY(rows.size() >= 2);
+    int target = -1;
+    for (int r : rows)
+      if (r != w.selection()->current()) {
+        // A point not hidden under another one, so the click is unambiguous.
+        const QPointF at = *chart->pointPixel(r);
+        bool alone = true;
+        for (int o : rows)
+          if (o != r && QLineF(*chart->pointPixel(o), at).length() < 12) alone = false;
+        if (alone) {
+          target = r;
+          break;
+        }
+      }
+    if (target < 0) QSKIP("every point of this tiny study overlaps another");
+    const QPoint pixel = chart->pointPixel(target)->toPoint();
+    QTest::mouseMove(chart->plot(), pixel);
+    QVERIFY(chart->hoverText().startsWith(QString::fromStdString(w.results()->at(target)->arch.id)));
+    QTest::mouseClick(chart->plot(), Qt::LeftButton, Qt::NoModifier, pixel);
+    QCOMPARE(w.selection()->current(), target);
+    QCOMPARE(w.architectureTable()->selectedRow(), target);
+    QCOMPARE(w.architectureView()->shownArchitecture(), target);
+    QCOMPARE(chart->highlightedRow(), target);
+
+    // Selecting another architecture in the table rings its point.
+    QTableView* table = w.architectureTable()->table();
+    int otherRow = -1;
+    for (int r = 0; r < table->model()->rowCount(); ++r)
+      if (w.architectureTable()->proxy()->mapToSource(table->model()->index(r, 0)).row() != target) otherRow = r;
+    QVERIFY(otherRow >= 0);
+    const QRect cell = table->visualRect(table->model()->index(otherRow, 0));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+    const int other = w.architectureTable()->proxy()->mapToSource(table->model()->index(otherRow, 0)).row();
+    QCOMPARE(w.selection()->current(), other);
+    QCOMPARE(chart->highlightedRow(), other);
+    QCOMPARE(w.architectureView()->shownArchitecture(), other);
+  }
+
+  void modeSelectorGreysClosedValvesAndColoursLoops() {
+    MainWindow& w = *window_;
+    // An architecture with a valve that some mode closes.
+    int row = -1, modeIndex = -1;
+    for (int r = 0; r < w.results()->count() && row < 0; ++r) {
+      const Architecture& a = w.results()->at(r)->arch;
+      for (int m = 0; m < static_cast<int>(a.modes.size()); ++m)
+        if (!a.modes[m].closedValves.empty()) {
+          row = r;
+          modeIndex = m;
+          break;
+        }
+    }
+    if (row < 0) QSKIP("no architecture of this tiny study closes a valve");
+    w.selection()->setCurrent(row);
+    ArchitectureViewPanel* view = w.architectureView();
+    const Architecture& a = w.results()->at(row)->arch;
+    QCOMPARE(view->modeSelector()->currentIndex(), 0);
+    for (const DrawnLine& l : view->scene()->lines()) QVERIFY(!l.closed);
+
+    // Pick the mode with the keyboard: focus the selector and step down.
+    view->modeSelector()->setFocus();
+    for (int i = 0; i <= modeIndex; ++i) QTest::keyClick(view->modeSelector(), Qt::Key_Down);
+    QCOMPARE(view->shownMode(), modeIndex);
+    const auto& lines = view->scene()->lines();
+    const auto& closed = a.modes[modeIndex].closedValves;
+    for (int l = 0; l < static_cast<int>(lines.size()); ++l) {
+      const bool shouldBeClosed = std::find(closed.begin(), closed.end(), l) != closed.end();
+      QCOMPARE(lines[l].closed, shouldBeClosed);
+      if (shouldBeClosed) {
+        QCOMPARE(lines[l].colour, QColor(0xbd, 0xbd, 0xbd));
+        QVERIFY(std::abs(lines[l].flow_Lpm) < 1e-6);  // no flow through a closed valve
+      }
+    }
+    // Each group's preserved lines carry its colour and its flow.
+    const auto& groups = a.modes[modeIndex].groups;
+    for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+      for (int l : groups[g].lines) {
+        QCOMPARE(lines[l].group, g);
+        QVERIFY(lines[l].hasFlow);
+        QVERIFY2(std::abs(lines[l].flow_Lpm) > 0.1, qPrintable(QString("line %1 of group %2").arg(l).arg(g)));
+      }
+    if (groups.size() >= 2) QVERIFY(lines[groups[0].lines.front()].colour != lines[groups[1].lines.front()].colour);
+  }
+
+  void timeSeriesShowSelectedArchitectureAndComparison() {
+    MainWindow& w = *window_;
+    int a = -1, b = -1;
+    for (int r = 0; r < w.results()->count(); ++r)
+      if (w.results()->at(r)->verified && !w.results()->at(r)->scenarios.empty() &&
+          w.results()->at(r)->scenarios.back().ok)
+        (a < 0 ? a : b) = r;
+    if (a < 0 || b < 0) QSKIP("needs two simulated architectures");
+    TimeSeriesPanel* series = w.timeSeries();
+    w.selection()->setCurrent(a);
+    series->scenarioChoice()->setCurrentIndex(1);  // the dynamic test
+    const QString idA = QString::fromStdString(w.results()->at(a)->arch.id);
+    const QString idB = QString::fromStdString(w.results()->at(b)->arch.id);
+    QVERIFY(series->graphNames().contains("cabin (" + idA + ")"));
+    QVERIFY(series->graphNames().contains("compressor (" + idA + ")"));
+    QVERIFY(series->modeBandCount() >= 1);
+    series->compareChoice()->setCurrentIndex(series->compareChoice()->findData(b));
+    QVERIFY(series->graphNames().contains("battery (" + idB + ")"));
+    QCOMPARE(w.selection()->compare(), b);
+  }
+
+  void exportsHtmlAndPdfReports() {
+    MainWindow& w = *window_;
+    QVERIFY(w.exportAction()->isEnabled());
+    QTemporaryDir dir;
+    const QString html = dir.filePath("report.html");
+    QVERIFY(w.exportReport(html));
+    QFile h(html);
+    QVERIFY(h.open(QIODevice::ReadOnly));
+    const QByteArray text = h.readAll();
+    QVERIFY(text.contains("<html"));
+    QVERIFY(text.contains(QByteArray::fromStdString(w.results()->at(0)->arch.id)));
+    const QString pdf = dir.filePath("report.pdf");
+    QVERIFY(w.exportReport(pdf));
+    QFile p(pdf);
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QCOMPARE(p.read(5), QByteArray("%PDF-"));
+  }
+
+  void cancelStopsARunningStudyPromptly() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Project big = test::tinyStudyProject(150, 600);
+    useProject(w, big);
+    QSignalSpy finished(w.runner(), &StudyRunner::finished);
+    QVERIFY(w.runStudy());
+    QTest::qWait(300);
+    QVERIFY(w.runner()->isRunning());
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(w.progressPanel()->cancelButton(), Qt::LeftButton);
+    QVERIFY(finished.wait(5000));
+    const qint64 took = clock.elapsed();
+    qInfo("cancel took %lld ms", static_cast<long long>(took));
+    QVERIFY2(took < 1500, qPrintable(QString("cancel took %1 ms").arg(took)));
+    const auto result = finished.takeFirst().at(0).value<std::shared_ptr<const StudyResult>>();
+    QVERIFY(result->cancelled);
+    QVERIFY(!w.runner()->isRunning());
+    QVERIFY(w.runAction()->isEnabled());
+    QVERIFY(w.progressPanel()->status().startsWith("Cancelled"));
+    // The project is untouched by the run.
+    QVERIFY(w.document()->project() == big);
+  }
+};
+
+QTEST_MAIN(StudyTest)
+#include "test_ui_study.moc"

@@ -1,0 +1,21 @@
+# tmsarch_ui: the Qt desktop application as a library, so that the Qt Test
+# programs drive the very widgets the executable shows.
+file(GLOB_RECURSE TMSARCH_UI_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+list(FILTER TMSARCH_UI_SOURCES EXCLUDE REGEX "/ui/report/")
+
+add_library(tmsarch_ui STATIC ${TMSARCH_UI_SOURCES})
+set_target_properties(tmsarch_ui PROPERTIES AUTOMOC ON)
+target_include_directories(tmsarch_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(tmsarch_ui
+  PUBLIC tmsarch_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE tmsarch_warnings)
+
+# The report library of the study (PDF/HTML export) lives in report/.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
+  add_subdirectory(report)
+endif()
+if(TARGET tmsarch_report)
+  target_link_libraries(tmsarch_ui PUBLIC tmsarch_report)
+  target_compile_definitions(tmsarch_ui PUBLIC TMSARCH_UI_HAVE_REPORT)
+endif()

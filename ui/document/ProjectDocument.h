@@ -1,0 +1,64 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <functional>
+#include <vector>
+
+#include "model/Diagnostic.h"
+#include "model/Project.h"
+
+namespace tmsarch::ui {
+
+// The project being edited: the value the editors change, the file it came
+// from and the undo history. Every change goes through edit(), which records
+// the project before and after as one undoable step, so every editor gets
+// undo/redo for free and nothing a user typed is lost on a failed save.
+class ProjectDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit ProjectDocument(QObject* parent = nullptr);
+
+  const Project& project() const { return project_; }
+  QUndoStack* undoStack() { return &undo_; }
+  QString filePath() const { return path_; }
+  bool isModified() const { return !undo_.isClean(); }
+
+  // Starts over with the embedded default project (the paper setup).
+  void newProject();
+  // Throw InputError with located diagnostics; the document is unchanged on
+  // failure.
+  void load(const QString& path);
+  void save(const QString& path);
+
+  // Applies `change` to a copy of the project and records it as one undoable
+  // step named `description`; nothing is recorded when the change is a no-op.
+  void edit(const QString& description, const std::function<void(Project&)>& change);
+
+  // Every problem that would stop the project from loading again, located by
+  // JSON pointer (a round trip through the project file format, so that the
+  // editor and the loader never disagree).
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  // Diagnostics whose location starts with `pointerPrefix` ("/modes/2").
+  std::vector<Diagnostic> diagnosticsUnder(const std::string& pointerPrefix) const;
+
+  // Used by the undo commands; emits projectChanged.
+  void replaceProject(const Project& project);
+
+ signals:
+  void projectChanged();
+  void filePathChanged(const QString& path);
+  void modifiedChanged(bool modified);
+
+ private:
+  void revalidate();
+  void reset(const Project& project, const QString& path);
+
+  Project project_;
+  QString path_;
+  QUndoStack undo_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace tmsarch::ui

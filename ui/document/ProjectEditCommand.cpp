@@ -1,0 +1,18 @@
+#include "document/ProjectEditCommand.h"
+
+#include "document/ProjectDocument.h"
+
+namespace tmsarch::ui {
+
+ProjectEditCommand::ProjectEditCommand(ProjectDocument* document, Project before, Project after, const QString& text)
+    : QUndoCommand(text), document_(document), before_(std::move(before)), after_(std::move(after)) {}
+
+void ProjectEditCommand::undo() {
+  document_->replaceProject(before_);
+}
+
+void ProjectEditCommand::redo() {
+  document_->replaceProject(after_);
+}
+
+}  // namespace tmsarch::ui

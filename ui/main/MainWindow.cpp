@@ -1,0 +1,362 @@
+#include "main/MainWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "components/ComponentLibraryEditor.h"
+#include "document/ProjectDocument.h"
+#include "main/RecentFiles.h"
+#include "main/ReportExport.h"
+#include "model/Diagnostic.h"
+#include "modes/ModeEditor.h"
+#include "results/ArchitectureTablePanel.h"
+#include "results/ArchitectureViewPanel.h"
+#include "results/ParetoChart.h"
+#include "results/TimeSeriesPanel.h"
+#include "scenarios/ScenarioEditor.h"
+#include "study/StudyProgressPanel.h"
+#include "study/StudyResults.h"
+#include "study/StudyRunner.h"
+#include "study/StudySettingsForm.h"
+
+namespace tmsarch::ui {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      document_(new ProjectDocument(this)),
+      runner_(new StudyRunner(this)),
+      results_(new StudyResults(this)),
+      selection_(new ArchitectureSelection(this)),
+      tabs_(new QTabWidget),
+      modes_(new ModeEditor(document_)),
+      components_(new ComponentLibraryEditor(document_)),
+      scenarios_(new ScenarioEditor(document_)),
+      settings_(new StudySettingsForm(document_)),
+      progress_(new StudyProgressPanel),
+      table_(new ArchitectureTablePanel(results_, selection_)),
+      view_(new ArchitectureViewPanel(results_, selection_)),
+      pareto_(new ParetoChart(results_, selection_)),
+      series_(new TimeSeriesPanel(results_, selection_)),
+      problemsLabel_(new QLabel) {
+  results_->begin(document_->project());
+
+  auto* studyPage = new QWidget;
+  auto* studyLayout = new QVBoxLayout(studyPage);
+  studyLayout->addWidget(new QLabel(tr("<b>Study settings</b>")));
+  studyLayout->addWidget(settings_);
+  studyLayout->addWidget(
+      new QLabel(tr("<b>Progress</b> (F5 runs the study on a snapshot of the project; you can "
+                    "keep editing)")));
+  studyLayout->addWidget(progress_);
+  studyLayout->addStretch();
+
+  auto* left = new QSplitter(Qt::Vertical);
+  left->addWidget(table_);
+  left->addWidget(pareto_);
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(view_);
+  right->addWidget(series_);
+  auto* resultsPage = new QSplitter;
+  resultsPage->addWidget(left);
+  resultsPage->addWidget(right);
+  resultsPage->setSizes({700, 700});
+
+  tabs_->addTab(modes_, tr("&Modes"));
+  tabs_->addTab(components_, tr("Com&ponents"));
+  tabs_->addTab(scenarios_, tr("&Scenarios"));
+  tabs_->addTab(studyPage, tr("S&tudy"));
+  tabs_->addTab(resultsPage, tr("&Results"));
+  tabs_->setTabToolTip(ModesTab, tr("Operating modes and their constraint graphs (Ctrl+1)"));
+  tabs_->setTabToolTip(ComponentsTab, tr("Component library (Ctrl+2)"));
+  tabs_->setTabToolTip(ScenariosTab, tr("Fixed and dynamic test scenarios, drive cycles (Ctrl+3)"));
+  tabs_->setTabToolTip(StudyTab, tr("Study settings and progress (Ctrl+4)"));
+  tabs_->setTabToolTip(ResultsTab, tr("Architectures, Pareto chart, time series (Ctrl+5)"));
+  setCentralWidget(tabs_);
+  statusBar()->addPermanentWidget(problemsLabel_);
+
+  buildMenus();
+
+  connect(document_, &ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(document_, &ProjectDocument::projectChanged, this, &MainWindow::updateTitle);
+  connect(modes_, &ModeEditor::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 4000); });
+  connect(progress_, &StudyProgressPanel::cancelRequested, this, &MainWindow::cancelStudy);
+  connect(runner_, &StudyRunner::progress, progress_, &StudyProgressPanel::setStageProgress);
+  connect(runner_, &StudyRunner::architectureDone, this, &MainWindow::studyArchitectureDone);
+  connect(runner_, &StudyRunner::finished, this, &MainWindow::studyFinished);
+  connect(runner_, &StudyRunner::failed, this, [this](const QString& message) {
+    progress_->setRunning(false);
+    run_->setEnabled(true);
+    cancel_->setEnabled(false);
+    progress_->setStatus(tr("The study could not run: %1").arg(message));
+    showError(tr("Study"), message);
+  });
+  updateTitle();
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  auto* style = QApplication::style();
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* newAction =
+      file->addAction(style->standardIcon(QStyle::SP_FileIcon), tr("&New"), QKeySequence::New, this, [this] {
+        if (maybeSave()) newProject();
+      });
+  newAction->setToolTip(tr("Start from the default project (the paper setup)"));
+  QAction* open =
+      file->addAction(style->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), QKeySequence::Open, this, [this] {
+        if (!maybeSave()) return;
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), tr("tmsarch projects (*.json)"));
+        if (!path.isEmpty()) openProject(path);
+      });
+  QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
+  recent_ = new RecentFiles(recentMenu, this);
+  connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
+    if (maybeSave()) openProject(path);
+  });
+  QAction* saveAction = file->addAction(style->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"),
+                                        QKeySequence::Save, this, [this] { save(); });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), document_->filePath(),
+                                                      tr("tmsarch projects (*.json)"));
+    if (!path.isEmpty()) saveProjectTo(path);
+  });
+  file->addSeparator();
+  export_ = file->addAction(tr("&Export Report…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Report"), QString(),
+                                                      tr("PDF report (*.pdf);;HTML report (*.html)"));
+    if (!path.isEmpty()) exportReport(path);
+  });
+  export_->setToolTip(tr("Write the study setup, charts and a page per Pareto architecture (Ctrl+E)"));
+  export_->setEnabled(false);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_ = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo_->setShortcut(QKeySequence::Undo);
+  undo_->setIcon(style->standardIcon(QStyle::SP_ArrowBack));
+  redo_ = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  redo_->setIcon(style->standardIcon(QStyle::SP_ArrowForward));
+  edit->addAction(undo_);
+  edit->addAction(redo_);
+  edit->addSeparator();
+  edit->addAction(modes_->addModeAction());
+  edit->addAction(modes_->duplicateModeAction());
+  edit->addAction(modes_->removeModeAction());
+  edit->addAction(components_->addComponentAction());
+
+  QMenu* study = menuBar()->addMenu(tr("&Study"));
+  run_ = study->addAction(style->standardIcon(QStyle::SP_MediaPlay), tr("&Run Study"), QKeySequence(Qt::Key_F5), this,
+                          [this] { runStudy(); });
+  run_->setToolTip(tr("Enumerate, place valves, verify, simulate and rank (F5)"));
+  cancel_ = study->addAction(style->standardIcon(QStyle::SP_MediaStop), tr("&Cancel Study"),
+                             QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::cancelStudy);
+  cancel_->setToolTip(tr("Stop the running study (Shift+F5)"));
+  cancel_->setEnabled(false);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const QStringList names{tr("&Modes"), tr("Com&ponents"), tr("&Scenarios"), tr("S&tudy"), tr("&Results")};
+  for (int t = 0; t < names.size(); ++t)
+    view->addAction(names[t], QKeySequence(Qt::CTRL | (Qt::Key_1 + t)), this, [this, t] { tabs_->setCurrentIndex(t); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About tmsarch"), this, [this] {
+    QMessageBox::about(this, tr("About tmsarch"),
+                       tr("<b>tmsarch</b> enumerates reconfigurable coolant-loop architectures for battery electric "
+                          "vehicle thermal management, places the fewest valves, simulates them and shows the "
+                          "trade-off between complexity and performance.<br>The built-in drive cycle is a stand-in "
+                          "made to US06's published statistics; import the official EPA file for studies."));
+  });
+
+  auto* bar = addToolBar(tr("Main"));
+  bar->setObjectName(QStringLiteral("mainToolBar"));
+  for (QAction* a : {newAction, open, saveAction}) bar->addAction(a);
+  bar->addSeparator();
+  bar->addAction(undo_);
+  bar->addAction(redo_);
+  bar->addSeparator();
+  bar->addAction(run_);
+  bar->addAction(cancel_);
+  auto* escape = new QAction(this);
+  escape->setShortcut(QKeySequence(Qt::Key_Escape));
+  connect(escape, &QAction::triggered, this, [this] {
+    if (runner_->isRunning()) cancelStudy();
+  });
+  addAction(escape);
+}
+
+void MainWindow::updateTitle() {
+  const QString file = document_->filePath().isEmpty() ? tr("untitled") : QFileInfo(document_->filePath()).fileName();
+  setWindowTitle(QStringLiteral("%1[*] — %2 — tmsarch").arg(file, QString::fromStdString(document_->project().name)));
+  setWindowModified(document_->isModified());
+  const std::size_t problems = document_->diagnostics().size();
+  problemsLabel_->setText(problems == 0 ? tr("project valid")
+                                        : tr("%n problem(s) in the project", nullptr, static_cast<int>(problems)));
+  problemsLabel_->setToolTip(problems == 0 ? QString()
+                                           : QString::fromStdString(formatDiagnostics(document_->diagnostics())));
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+  statusBar()->showMessage(text.section('\n', 0, 0), 8000);
+  if (!quiet_) QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::newProject() {
+  document_->newProject();
+  statusBar()->showMessage(tr("New project from the default setup"), 3000);
+}
+
+bool MainWindow::openProject(const QString& path) {
+  try {
+    document_->load(path);
+  } catch (const InputError& e) {
+    showError(tr("Open Project"), QString::fromStdString(formatDiagnostics(e.diagnostics())));
+    return false;
+  }
+  recent_->add(path);
+  statusBar()->showMessage(tr("Opened %1").arg(path), 3000);
+  return true;
+}
+
+bool MainWindow::saveProjectTo(const QString& path) {
+  try {
+    document_->save(path);
+  } catch (const InputError& e) {
+    // The document keeps every edit: nothing typed is lost on a failed save.
+    showError(tr("Save Project"), QString::fromStdString(formatDiagnostics(e.diagnostics())));
+    return false;
+  }
+  recent_->add(path);
+  statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
+  return true;
+}
+
+bool MainWindow::save() {
+  if (!document_->filePath().isEmpty()) return saveProjectTo(document_->filePath());
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), tr("tmsarch projects (*.json)"));
+  return !path.isEmpty() && saveProjectTo(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified()) return true;
+  const QMessageBox::StandardButton answer =
+      prompt_
+          ? prompt_()
+          : QMessageBox::question(this, tr("Unsaved Changes"), tr("The project has unsaved changes. Save them first?"),
+                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  runner_->cancel();
+  event->accept();
+}
+
+bool MainWindow::runStudy() {
+  if (runner_->isRunning()) return false;
+  if (!document_->diagnostics().empty()) {
+    progress_->setStatus(
+        tr("Fix the project first: %1").arg(QString::fromStdString(document_->diagnostics().front().format())));
+    statusBar()->showMessage(tr("The project has problems; see the status bar tooltip"), 5000);
+    return false;
+  }
+  const Project snapshot = document_->project();
+  StudyOptions options;
+  if (!document_->filePath().isEmpty())
+    options.projectDir = QFileInfo(document_->filePath()).absolutePath().toStdString();
+  selection_->setCurrent(-1);
+  selection_->setCompare(-1);
+  results_->begin(snapshot);
+  progress_->reset();
+  progress_->setRunning(true);
+  progress_->setStatus(tr("Running %n sequence(s)…", nullptr, snapshot.study.sequences));
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  export_->setEnabled(false);
+  return runner_->start(snapshot, options);
+}
+
+void MainWindow::cancelStudy() {
+  if (!runner_->isRunning()) return;
+  runner_->cancel();
+  progress_->setStatus(tr("Cancelling…"));
+}
+
+void MainWindow::studyArchitectureDone(const std::shared_ptr<const ArchitectureResult>& result) {
+  results_->add(*result);
+  progress_->setStatus(tr("%n architecture(s) done", nullptr, results_->count()));
+}
+
+void MainWindow::studyFinished(const std::shared_ptr<const StudyResult>& result) {
+  // Rows are re-ordered into enumeration order: keep the selection by id.
+  const ArchitectureResult* current = results_->at(selection_->current());
+  const ArchitectureResult* compare = results_->at(selection_->compare());
+  const std::string currentId = current ? current->arch.id : std::string();
+  const std::string compareId = compare ? compare->arch.id : std::string();
+  results_->finish(*result);
+  selection_->setCurrent(results_->rowOf(currentId));
+  selection_->setCompare(results_->rowOf(compareId));
+  int pareto = 0, verified = 0;
+  for (const auto& a : result->architectures) {
+    pareto += a.pareto ? 1 : 0;
+    verified += a.verified ? 1 : 0;
+  }
+  progress_->setRunning(false);
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
+  export_->setEnabled(reportExportAvailable() && !result->architectures.empty());
+  progress_->setStatus(
+      result->cancelled ? tr("Cancelled: %1 architecture(s) kept (partial results)").arg(result->architectures.size())
+                        : tr("Done: %1 architecture(s), %2 verified, %3 on the Pareto front")
+                              .arg(result->architectures.size())
+                              .arg(verified)
+                              .arg(pareto));
+  if (!result->cancelled && selection_->current() < 0 && results_->count() > 0) {
+    // Start with the simplest Pareto architecture, as a designer would.
+    for (int r = 0; r < results_->count(); ++r)
+      if (results_->at(r)->pareto) {
+        selection_->setCurrent(r);
+        break;
+      }
+  }
+}
+
+bool MainWindow::exportReport(const QString& path) {
+  if (!results_->isFinal()) {
+    showError(tr("Export Report"), tr("Run a study first: the report shows its results."));
+    return false;
+  }
+  QString error;
+  if (!writeReport(*results_, path, &error)) {
+    showError(tr("Export Report"), error);
+    return false;
+  }
+  statusBar()->showMessage(tr("Report written to %1").arg(path), 5000);
+  return true;
+}
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,117 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QMessageBox>
+#include <functional>
+#include <memory>
+
+class QTabWidget;
+class QLabel;
+
+namespace tmsarch {
+struct ArchitectureResult;
+struct StudyResult;
+}  // namespace tmsarch
+
+namespace tmsarch::ui {
+
+class ArchitectureSelection;
+class ArchitectureTablePanel;
+class ArchitectureViewPanel;
+class ComponentLibraryEditor;
+class ModeEditor;
+class ParetoChart;
+class ProjectDocument;
+class RecentFiles;
+class ScenarioEditor;
+class StudyProgressPanel;
+class StudyResults;
+class StudyRunner;
+class StudySettingsForm;
+class TimeSeriesPanel;
+
+// The application window (SPEC 12): project files, the mode, component and
+// scenario editors, the study run with per-stage progress, and the results
+// (table, architecture view, Pareto chart, time series, report export).
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // The file operations behind the menu, without dialogs; false with the
+  // reason in the status bar (and a message box unless quiet) on failure.
+  bool openProject(const QString& path);
+  bool saveProjectTo(const QString& path);
+  bool save();  // to the current file, or Save As when there is none
+  void newProject();
+  // Asks whether to save unsaved changes; false when the user cancels.
+  bool maybeSave();
+  // Replaces the unsaved-changes question (tests answer it without a dialog).
+  void setUnsavedChangesPrompt(std::function<QMessageBox::StandardButton()> prompt) { prompt_ = std::move(prompt); }
+  // Error messages as modal boxes (default) or only in the status bar.
+  void setQuietErrors(bool quiet) { quiet_ = quiet; }
+
+  bool runStudy();  // false when the project has problems or a study runs
+  void cancelStudy();
+  bool exportReport(const QString& path);  // .pdf or .html
+
+  ProjectDocument* document() const { return document_; }
+  StudyRunner* runner() const { return runner_; }
+  StudyResults* results() const { return results_; }
+  ArchitectureSelection* selection() const { return selection_; }
+  ModeEditor* modeEditor() const { return modes_; }
+  ComponentLibraryEditor* componentEditor() const { return components_; }
+  ScenarioEditor* scenarioEditor() const { return scenarios_; }
+  StudyProgressPanel* progressPanel() const { return progress_; }
+  StudySettingsForm* studySettings() const { return settings_; }
+  ArchitectureTablePanel* architectureTable() const { return table_; }
+  ArchitectureViewPanel* architectureView() const { return view_; }
+  ParetoChart* paretoChart() const { return pareto_; }
+  TimeSeriesPanel* timeSeries() const { return series_; }
+  RecentFiles* recentFiles() const { return recent_; }
+  QTabWidget* tabs() const { return tabs_; }
+  QAction* runAction() const { return run_; }
+  QAction* cancelAction() const { return cancel_; }
+  QAction* undoAction() const { return undo_; }
+  QAction* redoAction() const { return redo_; }
+  QAction* exportAction() const { return export_; }
+
+  enum Tab { ModesTab, ComponentsTab, ScenariosTab, StudyTab, ResultsTab };
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void updateTitle();
+  void showError(const QString& title, const QString& text);
+  void studyArchitectureDone(const std::shared_ptr<const ArchitectureResult>& result);
+  void studyFinished(const std::shared_ptr<const StudyResult>& result);
+
+  ProjectDocument* document_;
+  StudyRunner* runner_;
+  StudyResults* results_;
+  ArchitectureSelection* selection_;
+  QTabWidget* tabs_;
+  ModeEditor* modes_;
+  ComponentLibraryEditor* components_;
+  ScenarioEditor* scenarios_;
+  StudySettingsForm* settings_;
+  StudyProgressPanel* progress_;
+  ArchitectureTablePanel* table_;
+  ArchitectureViewPanel* view_;
+  ParetoChart* pareto_;
+  TimeSeriesPanel* series_;
+  RecentFiles* recent_ = nullptr;
+  QLabel* problemsLabel_;
+  QAction* run_ = nullptr;
+  QAction* cancel_ = nullptr;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  QAction* export_ = nullptr;
+  std::function<QMessageBox::StandardButton()> prompt_;
+  bool quiet_ = false;
+};
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,60 @@
+#include "main/ReportExport.h"
+
+#include <QDateTime>
+#include <exception>
+
+#include "model/Diagnostic.h"
+#include "study/StudyResults.h"
+
+#ifdef TMSARCH_UI_HAVE_REPORT
+#include "model/AtomicFile.h"
+#include "plant/ArchitectureDot.h"
+#include "report/PdfReport.h"
+#include "study/HtmlReport.h"
+#include "study/StudyReport.h"
+#endif
+
+namespace tmsarch::ui {
+
+#ifdef TMSARCH_UI_HAVE_REPORT
+bool reportExportAvailable() {
+  return true;
+}
+
+bool writeReport(const StudyResults& results, const QString& path, QString* error) {
+  const StudyResult* study = results.finalResult();
+  if (!study) {
+    *error = QObject::tr("The study has not finished.");
+    return false;
+  }
+  StudyReportOptions options;
+  options.drawArchitecture = [](const Project& p, const Architecture& a) { return architectureToSvg(p, a); };
+  options.generatedAt = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+  try {
+    const ReportDocument doc = buildStudyReport(results.project(), *study, options);
+    if (path.endsWith(QLatin1String(".html"), Qt::CaseInsensitive) ||
+        path.endsWith(QLatin1String(".htm"), Qt::CaseInsensitive))
+      writeFileAtomically(path.toStdString(), renderHtmlReport(doc));
+    else
+      renderPdfReport(doc, path.toStdString());
+  } catch (const InputError& e) {
+    *error = QString::fromStdString(formatDiagnostics(e.diagnostics()));
+    return false;
+  } catch (const std::exception& e) {
+    *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  return true;
+}
+#else
+bool reportExportAvailable() {
+  return false;
+}
+
+bool writeReport(const StudyResults&, const QString&, QString* error) {
+  *error = QObject::tr("This build has no report library.");
+  return false;
+}
+#endif
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,78 @@
+#include "results/ArchitectureTablePanel.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "results/ArchitectureTableModel.h"
+#include "study/StudyResults.h"
+
+namespace tmsarch::ui {
+
+ArchitectureTablePanel::ArchitectureTablePanel(StudyResults* results, ArchitectureSelection* selection, QWidget* parent)
+    : QWidget(parent),
+      results_(results),
+      selection_(selection),
+      model_(new ArchitectureTableModel(results, this)),
+      proxy_(new ArchitectureFilterProxy(results, this)),
+      table_(new QTableView),
+      filter_(new QLineEdit),
+      verifiedOnly_(new QCheckBox(tr("&verified only"))),
+      paretoOnly_(new QCheckBox(tr("Pareto &only"))) {
+  proxy_->setSourceModel(model_);
+  table_->setModel(proxy_);
+  table_->setSortingEnabled(true);
+  table_->sortByColumn(ArchitectureTableModel::Id, Qt::AscendingOrder);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(20);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setToolTip(tr("Click a header to sort; the selected architecture is shown everywhere"));
+  filter_->setPlaceholderText(tr("Filter by id (Ctrl+F)"));
+  filter_->setClearButtonEnabled(true);
+  filter_->setToolTip(tr("Show only architectures whose id contains this text"));
+  verifiedOnly_->setToolTip(tr("Hide architectures that failed verification"));
+  paretoOnly_->setToolTip(tr("Show only architectures on the Pareto front"));
+
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(filter_, 1);
+  bar->addWidget(verifiedOnly_);
+  bar->addWidget(paretoOnly_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(bar);
+  layout->addWidget(table_, 1);
+
+  connect(filter_, &QLineEdit::textChanged, proxy_, &ArchitectureFilterProxy::setIdFilter);
+  connect(verifiedOnly_, &QCheckBox::toggled, proxy_, &ArchitectureFilterProxy::setVerifiedOnly);
+  connect(paretoOnly_, &QCheckBox::toggled, proxy_, &ArchitectureFilterProxy::setParetoOnly);
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
+    if (current.isValid()) selection_->setCurrent(proxy_->mapToSource(current).row());
+  });
+  connect(selection_, &ArchitectureSelection::currentChanged, this, &ArchitectureTablePanel::showSelection);
+  connect(results_, &StudyResults::reset, this, [this] { showSelection(selection_->current()); });
+}
+
+int ArchitectureTablePanel::selectedRow() const {
+  const QModelIndex current = table_->selectionModel()->currentIndex();
+  return current.isValid() ? proxy_->mapToSource(current).row() : -1;
+}
+
+void ArchitectureTablePanel::showSelection(int row) {
+  if (row == selectedRow()) return;
+  const QModelIndex source = model_->index(row, 0);
+  const QModelIndex shown = source.isValid() ? proxy_->mapFromSource(source) : QModelIndex();
+  if (!shown.isValid()) {
+    table_->clearSelection();
+    return;
+  }
+  table_->selectionModel()->setCurrentIndex(shown, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  table_->scrollTo(shown);
+}
+
+}  // namespace tmsarch::ui

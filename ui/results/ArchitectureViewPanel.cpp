@@ -1,0 +1,165 @@
+#include "results/ArchitectureViewPanel.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <exception>
+
+#include "hydraulics/HydraulicSolver.h"
+#include "plant/PlantBuilder.h"
+#include "results/ArchitectureScene.h"
+#include "study/StudyResults.h"
+#include "widgets/ModelLabels.h"
+#include "widgets/ZoomableGraphicsView.h"
+
+namespace tmsarch::ui {
+
+ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, ArchitectureSelection* selection, QWidget* parent)
+    : QWidget(parent),
+      results_(results),
+      selection_(selection),
+      mode_(new QComboBox),
+      scene_(new ArchitectureScene(this)),
+      view_(new ZoomableGraphicsView),
+      info_(new QLabel),
+      schedule_(new QTableWidget) {
+  mode_->setToolTip(
+      tr("Show the architecture in one operating mode: closed valves grey, each coolant group's loop "
+         "in its own colour, flows in L/min"));
+  mode_->setMinimumContentsLength(24);
+  view_->setScene(scene_);
+  view_->setMinimumSize(320, 260);
+  info_->setWordWrap(true);
+  schedule_->setToolTip(tr("Valve schedule: open (o) or closed (x) in each mode"));
+  schedule_->verticalHeader()->setDefaultSectionSize(18);
+  schedule_->horizontalHeader()->setDefaultSectionSize(34);
+  schedule_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  schedule_->setMaximumHeight(150);
+
+  auto* top = new QHBoxLayout;
+  auto* modeLabel = new QLabel(tr("&Mode:"));
+  modeLabel->setBuddy(mode_);
+  top->addWidget(modeLabel);
+  top->addWidget(mode_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(top);
+  layout->addWidget(view_, 1);
+  layout->addWidget(info_);
+  layout->addWidget(schedule_);
+
+  connect(mode_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
+  connect(selection_, &ArchitectureSelection::currentChanged, this, [this] { redraw(); });
+  connect(results_, &StudyResults::reset, this, [this] {
+    fillModes();
+    redraw();
+  });
+  fillModes();
+  redraw();
+}
+
+int ArchitectureViewPanel::shownMode() const {
+  return mode_->currentData().toInt();
+}
+
+void ArchitectureViewPanel::fillModes() {
+  const QSignalBlocker block(mode_);
+  const int keep = mode_->currentIndex();
+  mode_->clear();
+  mode_->addItem(tr("Architecture (valves and pumps)"), -1);
+  const Project& p = results_->project();
+  for (int m = 0; m < static_cast<int>(p.modes.size()); ++m) mode_->addItem(modeTitle(p.modes[m]), m);
+  mode_->setCurrentIndex(keep >= 0 && keep < mode_->count() ? keep : 0);
+}
+
+std::vector<double> ArchitectureViewPanel::lineFlows(int modeIndex, QString* error) const {
+  const ArchitectureResult* r = results_->at(shown_);
+  std::vector<double> flows;
+  if (!r || modeIndex < 0) return flows;
+  try {
+    const Project& p = results_->project();
+    const PlantNetwork plant = buildPlant(p, r->arch);
+    const HydraulicSolution h = solveHydraulics(p, plant, modeIndex);
+    if (!h.converged) {
+      *error = tr("hydraulics did not converge: %1").arg(QString::fromStdString(h.error));
+      return flows;
+    }
+    flows.assign(r->arch.lines.size(), 0.0);
+    std::vector<bool> seen(flows.size(), false);
+    for (std::size_t e = 0; e < plant.elements.size() && e < h.flow_m3_per_s.size(); ++e) {
+      const PlantElement& el = plant.elements[e];
+      const bool onLine = el.kind == ElementKind::Line || el.kind == ElementKind::Valve;
+      if (!onLine || el.archLine < 0 || el.archLine >= static_cast<int>(flows.size()) || seen[el.archLine]) continue;
+      flows[static_cast<std::size_t>(el.archLine)] = h.flow_m3_per_s[e] * 60000.0;  // m^3/s -> L/min
+      seen[static_cast<std::size_t>(el.archLine)] = true;
+    }
+  } catch (const std::exception& e) {
+    *error = QString::fromUtf8(e.what());
+    flows.clear();
+  }
+  return flows;
+}
+
+void ArchitectureViewPanel::redraw() {
+  shown_ = selection_->current();
+  const ArchitectureResult* r = results_->at(shown_);
+  if (!r) {
+    scene_->showMessage(tr("Run a study and select an architecture."));
+    info_->clear();
+    schedule_->clear();
+    schedule_->setRowCount(0);
+    schedule_->setColumnCount(0);
+    return;
+  }
+  const int m = shownMode();
+  QString flowError;
+  const std::vector<double> flows = lineFlows(m, &flowError);
+  scene_->showArchitecture(results_->project(), r->arch, m, flows);
+  view_->fitAll();
+  const Complexity& c = r->arch.complexity;
+  QString text = tr("<b>%1</b>: %2 valves, %3 T-junctions, %4 crosses — complexity factor %5 (multi-way %6)")
+                     .arg(QString::fromStdString(r->arch.id))
+                     .arg(c.valves)
+                     .arg(c.tJunctions)
+                     .arg(c.crossJunctions)
+                     .arg(c.factor)
+                     .arg(c.multiwayFactor);
+  if (!flowError.isEmpty())
+    text += tr("<br><span style='color:#b00020'>No flows: %1</span>").arg(flowError.toHtmlEscaped());
+  info_->setText(text);
+  fillSchedule();
+}
+
+void ArchitectureViewPanel::fillSchedule() {
+  const ArchitectureResult* r = results_->at(shown_);
+  schedule_->clear();
+  if (!r) return;
+  std::vector<int> valves;
+  for (int l = 0; l < static_cast<int>(r->arch.lines.size()); ++l)
+    if (r->arch.lines[static_cast<std::size_t>(l)].valve) valves.push_back(l);
+  schedule_->setRowCount(static_cast<int>(valves.size()));
+  schedule_->setColumnCount(static_cast<int>(r->arch.modes.size()));
+  QStringList rows, columns;
+  for (std::size_t v = 0; v < valves.size(); ++v) rows << tr("V%1 (line %2)").arg(v + 1).arg(valves[v]);
+  for (const auto& mr : r->arch.modes) columns << QString::number(mr.mode);
+  schedule_->setVerticalHeaderLabels(rows);
+  schedule_->setHorizontalHeaderLabels(columns);
+  for (int col = 0; col < static_cast<int>(r->arch.modes.size()); ++col) {
+    const auto& closed = r->arch.modes[static_cast<std::size_t>(col)].closedValves;
+    for (int row = 0; row < static_cast<int>(valves.size()); ++row) {
+      const bool isClosed =
+          std::find(closed.begin(), closed.end(), valves[static_cast<std::size_t>(row)]) != closed.end();
+      auto* item = new QTableWidgetItem(isClosed ? QStringLiteral("x") : QStringLiteral("o"));
+      item->setTextAlignment(Qt::AlignCenter);
+      item->setBackground(isClosed ? QColor(0xe0, 0xe0, 0xe0) : QColor(0xe5, 0xf5, 0xe0));
+      schedule_->setItem(row, col, item);
+    }
+  }
+}
+
+}  // namespace tmsarch::ui

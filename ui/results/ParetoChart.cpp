@@ -1,0 +1,219 @@
+#include "results/ParetoChart.h"
+
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolTip>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "study/StudyResults.h"
+
+namespace tmsarch::ui {
+namespace {
+
+enum GraphIndex { kAll = 0, kFront = 1, kSelected = 2 };
+constexpr double kPickRadius_px = 10;
+
+QString metricText(StudyMetric m) {
+  const std::string_view label = metricLabel(m), unit = metricUnit(m);
+  QString text = QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
+  if (!unit.empty())
+    text += QStringLiteral(" [%1]").arg(QString::fromUtf8(unit.data(), static_cast<qsizetype>(unit.size())));
+  return text;
+}
+
+QComboBox* metricCombo(const QString& tip) {
+  auto* combo = new QComboBox;
+  for (StudyMetric m : allMetrics()) combo->addItem(metricText(m), static_cast<int>(m));
+  combo->setToolTip(tip);
+  return combo;
+}
+
+}  // namespace
+
+ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection, QWidget* parent)
+    : QWidget(parent),
+      results_(results),
+      selection_(selection),
+      xChoice_(metricCombo(tr("Metric on the horizontal axis (minimised)"))),
+      yChoice_(metricCombo(tr("Metric on the vertical axis (minimised)"))),
+      plot_(new QCustomPlot),
+      hover_(new QLabel) {
+  auto* axes = new QHBoxLayout;
+  auto* xLabel = new QLabel(tr("&x:"));
+  xLabel->setBuddy(xChoice_);
+  auto* yLabel = new QLabel(tr("&y:"));
+  yLabel->setBuddy(yChoice_);
+  axes->addWidget(xLabel);
+  axes->addWidget(xChoice_, 1);
+  axes->addWidget(yLabel);
+  axes->addWidget(yChoice_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(axes);
+  layout->addWidget(plot_, 1);
+  layout->addWidget(hover_);
+  plot_->setMinimumSize(300, 220);
+  plot_->setMouseTracking(true);
+  plot_->setToolTip(tr("Hover a point to see the architecture; click it to select it"));
+
+  auto* all = plot_->addGraph();
+  all->setLineStyle(QCPGraph::lsNone);
+  all->setScatterStyle(
+      QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(0x45, 0x75, 0xb4), QColor(0x45, 0x75, 0xb4, 90), 7));
+  all->setName(tr("architectures"));
+  auto* front = plot_->addGraph();
+  front->setLineStyle(QCPGraph::lsStepLeft);
+  front->setPen(QPen(QColor(0x1a, 0x98, 0x50), 1.5));
+  front->setScatterStyle(
+      QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0x1a, 0x98, 0x50), QColor(0x1a, 0x98, 0x50), 9));
+  front->setName(tr("Pareto front"));
+  auto* selected = plot_->addGraph();
+  selected->setLineStyle(QCPGraph::lsNone);
+  selected->setScatterStyle(
+      QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0xd7, 0x30, 0x27), 2.5), Qt::NoBrush, 16));
+  selected->setName(tr("selected"));
+  plot_->legend->setVisible(true);
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+
+  xChoice_->setCurrentIndex(xChoice_->findData(static_cast<int>(StudyMetric::ComplexityFactor)));
+  yChoice_->setCurrentIndex(yChoice_->findData(static_cast<int>(StudyMetric::Objective)));
+  connect(xChoice_, &QComboBox::currentIndexChanged, this, [this] { rebuild(); });
+  connect(yChoice_, &QComboBox::currentIndexChanged, this, [this] { rebuild(); });
+  connect(plot_, &QCustomPlot::mouseMove, this, &ParetoChart::mouseMoved);
+  connect(plot_, &QCustomPlot::mousePress, this, &ParetoChart::mousePressed);
+  connect(results_, &StudyResults::reset, this, &ParetoChart::rebuild);
+  connect(results_, &StudyResults::architectureAdded, this, &ParetoChart::rebuild);
+  connect(selection_, &ArchitectureSelection::currentChanged, this, &ParetoChart::highlight);
+  rebuild();
+}
+
+void ParetoChart::setAxes(StudyMetric x, StudyMetric y) {
+  const QSignalBlocker bx(xChoice_), by(yChoice_);
+  xChoice_->setCurrentIndex(xChoice_->findData(static_cast<int>(x)));
+  yChoice_->setCurrentIndex(yChoice_->findData(static_cast<int>(y)));
+  rebuild();
+}
+
+void ParetoChart::rebuild() {
+  const auto mx = static_cast<StudyMetric>(xChoice_->currentData().toInt());
+  const auto my = static_cast<StudyMetric>(yChoice_->currentData().toInt());
+  const std::vector<bool> front = paretoFrontOver(results_->project(), results_->architectures(), mx, my);
+  points_.clear();
+  for (int r = 0; r < results_->count(); ++r) {
+    const auto x = results_->metric(r, mx), y = results_->metric(r, my);
+    if (x && y)
+      points_.push_back({r, *x, *y, r < static_cast<int>(front.size()) && front[static_cast<std::size_t>(r)]});
+  }
+  QVector<double> ax, ay, fx, fy;
+  std::vector<Point> frontPoints;
+  for (const Point& p : points_) {
+    ax << p.x;
+    ay << p.y;
+    if (p.front) frontPoints.push_back(p);
+  }
+  std::sort(frontPoints.begin(), frontPoints.end(),
+            [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  for (const Point& p : frontPoints) {
+    fx << p.x;
+    fy << p.y;
+  }
+  plot_->graph(kAll)->setData(ax, ay, true);
+  plot_->graph(kFront)->setData(fx, fy, true);
+  plot_->xAxis->setLabel(metricText(mx));
+  plot_->yAxis->setLabel(metricText(my));
+  plot_->rescaleAxes();
+  // Breathing room so points on the border stay clickable.
+  for (QCPAxis* axis : {plot_->xAxis, plot_->yAxis}) {
+    const QCPRange range = axis->range();
+    const double pad = std::max(range.size() * 0.08, std::max(1e-9, std::abs(range.center()) * 0.05));
+    axis->setRange(range.lower - pad, range.upper + pad);
+  }
+  if (points_.empty())
+    hover_->setText(results_->count() ? tr("No architecture has both metrics yet (the objective is known when the "
+                                           "study finishes).")
+                                      : tr("Run a study to see the trade-off."));
+  highlight(selection_->current());
+}
+
+void ParetoChart::highlight(int row) {
+  highlighted_ = row;
+  QVector<double> sx, sy;
+  for (const Point& p : points_)
+    if (p.row == row) {
+      sx << p.x;
+      sy << p.y;
+    }
+  plot_->graph(kSelected)->setData(sx, sy, true);
+  plot_->replot();
+}
+
+std::optional<QPointF> ParetoChart::pointPixel(int row) const {
+  for (const Point& p : points_)
+    if (p.row == row) {
+      const QPointF inPlot(plot_->xAxis->coordToPixel(p.x), plot_->yAxis->coordToPixel(p.y));
+      return inPlot;
+    }
+  return std::nullopt;
+}
+
+std::vector<int> ParetoChart::plottedRows() const {
+  std::vector<int> rows;
+  for (const Point& p : points_) rows.push_back(p.row);
+  return rows;
+}
+
+std::vector<int> ParetoChart::frontRows() const {
+  std::vector<int> rows;
+  for (const Point& p : points_)
+    if (p.front) rows.push_back(p.row);
+  return rows;
+}
+
+QString ParetoChart::hoverText() const {
+  return hover_->text();
+}
+
+int ParetoChart::rowNear(const QPointF& pixel) const {
+  int best = -1;
+  double bestDistance = kPickRadius_px;
+  // Front points first among equals: several architectures can share a point.
+  for (const Point& p : points_) {
+    const QPointF at(plot_->xAxis->coordToPixel(p.x), plot_->yAxis->coordToPixel(p.y));
+    const double d = QLineF(at, pixel).length() - (p.front ? 0.5 : 0);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = p.row;
+    }
+  }
+  return best;
+}
+
+void ParetoChart::mouseMoved(QMouseEvent* event) {
+  const int row = rowNear(event->position());
+  const ArchitectureResult* r = results_->at(row);
+  if (!r) {
+    QToolTip::hideText();
+    return;
+  }
+  const auto mx = static_cast<StudyMetric>(xChoice_->currentData().toInt());
+  const auto my = static_cast<StudyMetric>(yChoice_->currentData().toInt());
+  const QString text = tr("%1: %2 = %3, %4 = %5%6")
+                           .arg(QString::fromStdString(r->arch.id), xChoice_->currentText())
+                           .arg(results_->metric(row, mx).value_or(0), 0, 'g', 4)
+                           .arg(yChoice_->currentText())
+                           .arg(results_->metric(row, my).value_or(0), 0, 'g', 4)
+                           .arg(r->pareto ? tr(" (Pareto)") : QString());
+  hover_->setText(text);
+  QToolTip::showText(plot_->mapToGlobal(event->position().toPoint()), text, plot_);
+}
+
+void ParetoChart::mousePressed(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  const int row = rowNear(event->position());
+  if (row >= 0) selection_->setCurrent(row);
+}
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <QPointF>
+#include <QWidget>
+#include <vector>
+
+#include "study/StudyMetrics.h"
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QMouseEvent;
+
+namespace tmsarch::ui {
+
+class ArchitectureSelection;
+class StudyResults;
+
+// All architectures in two chosen metrics (both minimised), the exact
+// non-dominated front in green. Hovering a point names the architecture;
+// clicking it makes it the current architecture everywhere; the current
+// architecture chosen elsewhere is ringed in red.
+class ParetoChart : public QWidget {
+  Q_OBJECT
+ public:
+  ParetoChart(StudyResults* results, ArchitectureSelection* selection, QWidget* parent = nullptr);
+
+  void setAxes(StudyMetric x, StudyMetric y);
+  QCustomPlot* plot() const { return plot_; }
+  QComboBox* xAxisChoice() const { return xChoice_; }
+  QComboBox* yAxisChoice() const { return yChoice_; }
+  // Widget pixel of an architecture's point; nullopt when it has no point.
+  std::optional<QPointF> pointPixel(int row) const;
+  std::vector<int> plottedRows() const;
+  std::vector<int> frontRows() const;
+  int highlightedRow() const { return highlighted_; }
+  QString hoverText() const;
+
+ private:
+  void rebuild();
+  void highlight(int row);
+  int rowNear(const QPointF& pixel) const;
+  void mouseMoved(QMouseEvent* event);
+  void mousePressed(QMouseEvent* event);
+
+  struct Point {
+    int row;
+    double x, y;
+    bool front;
+  };
+
+  StudyResults* results_;
+  ArchitectureSelection* selection_;
+  QComboBox* xChoice_;
+  QComboBox* yChoice_;
+  QCustomPlot* plot_;
+  QLabel* hover_;
+  std::vector<Point> points_;
+  int highlighted_ = -1;
+};
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,227 @@
+#include "results/TimeSeriesPanel.h"
+
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "modes/KindColours.h"
+#include "study/StudyResults.h"
+
+namespace tmsarch::ui {
+namespace {
+
+// Column lookup by the names the simulation writes (SPEC 7.7), tolerant of
+// small variations in naming.
+int findColumn(const TimeSeries& s, std::initializer_list<const char*> candidates) {
+  for (const char* want : candidates)
+    for (int c = 0; c < static_cast<int>(s.columns.size()); ++c)
+      if (QString::fromStdString(s.columns[static_cast<std::size_t>(c)])
+              .compare(QLatin1String(want), Qt::CaseInsensitive) == 0)
+        return c;
+  for (const char* want : candidates)
+    for (int c = 0; c < static_cast<int>(s.columns.size()); ++c)
+      if (QString::fromStdString(s.columns[static_cast<std::size_t>(c)])
+              .startsWith(QLatin1String(want), Qt::CaseInsensitive))
+        return c;
+  return -1;
+}
+
+struct Trace {
+  const char* name;
+  std::initializer_list<const char*> columns;
+  QColor colour;
+  bool power;  // bottom plot, W shown as kW
+};
+
+const std::vector<Trace>& traces() {
+  static const std::vector<Trace> list{
+      {"cabin", {"T_cabin_C", "T_cabin", "cabin_C"}, QColor(0xe6, 0x9f, 0x00), false},
+      {"battery", {"T_battery_C", "T_bat_C", "T_battery", "T_bat"}, QColor(0x00, 0x9e, 0x73), false},
+      {"drivetrain",
+       {"T_dt_max_C", "T_DT_max_C", "T_drivetrain_max_C", "T_drivetrain_C", "T_dt"},
+       QColor(0xcc, 0x79, 0xa7),
+       false},
+      {"compressor", {"P_compressor_W", "P_comp_W", "P_compressor"}, QColor(0x00, 0x72, 0xb2), true},
+  };
+  return list;
+}
+
+}  // namespace
+
+TimeSeriesPanel::TimeSeriesPanel(StudyResults* results, ArchitectureSelection* selection, QWidget* parent)
+    : QWidget(parent),
+      results_(results),
+      selection_(selection),
+      scenario_(new QComboBox),
+      compare_(new QComboBox),
+      plot_(new QCustomPlot),
+      message_(new QLabel) {
+  scenario_->setToolTip(tr("Scenario whose time series are shown"));
+  compare_->setToolTip(tr("A second architecture drawn dashed for comparison"));
+  auto* bar = new QHBoxLayout;
+  auto* sLabel = new QLabel(tr("&Scenario:"));
+  sLabel->setBuddy(scenario_);
+  auto* cLabel = new QLabel(tr("Com&pare with:"));
+  cLabel->setBuddy(compare_);
+  bar->addWidget(sLabel);
+  bar->addWidget(scenario_, 1);
+  bar->addWidget(cLabel);
+  bar->addWidget(compare_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(bar);
+  layout->addWidget(plot_, 1);
+  layout->addWidget(message_);
+  plot_->setMinimumSize(300, 260);
+
+  // Temperatures above, compressor power below, sharing the time axis.
+  plot_->axisRect()->axis(QCPAxis::atLeft)->setLabel(tr("temperature [°C]"));
+  powerRect_ = new QCPAxisRect(plot_);
+  plot_->plotLayout()->addElement(1, 0, powerRect_);
+  powerRect_->axis(QCPAxis::atLeft)->setLabel(tr("compressor [kW]"));
+  powerRect_->axis(QCPAxis::atBottom)->setLabel(tr("time [s]"));
+  plot_->plotLayout()->setRowStretchFactor(1, 0.5);
+  auto* group = new QCPMarginGroup(plot_);
+  plot_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+  powerRect_->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), powerRect_->axis(QCPAxis::atBottom),
+          qOverload<const QCPRange&>(&QCPAxis::setRange));
+  plot_->legend->setVisible(true);
+  plot_->legend->setFont(QFont(font().family(), 7));
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+
+  connect(scenario_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
+  connect(compare_, &QComboBox::currentIndexChanged, this, [this] {
+    selection_->setCompare(compare_->currentData().toInt());
+    redraw();
+  });
+  connect(selection_, &ArchitectureSelection::currentChanged, this, [this] { redraw(); });
+  connect(results_, &StudyResults::reset, this, [this] {
+    fillChoices();
+    redraw();
+  });
+  connect(results_, &StudyResults::architectureAdded, this, [this] { fillChoices(); });
+  fillChoices();
+  redraw();
+}
+
+void TimeSeriesPanel::fillChoices() {
+  const QSignalBlocker bs(scenario_), bc(compare_);
+  const QString keepScenario = scenario_->currentText();
+  const int keepCompare = compare_->currentData().isValid() ? compare_->currentData().toInt() : -1;
+  scenario_->clear();
+  for (const auto& s : results_->project().scenarios) scenario_->addItem(QString::fromStdString(s.name));
+  const int si = scenario_->findText(keepScenario);
+  scenario_->setCurrentIndex(si >= 0 ? si : 0);
+  compare_->clear();
+  compare_->addItem(tr("(none)"), -1);
+  for (int r = 0; r < results_->count(); ++r)
+    if (results_->at(r)->verified) compare_->addItem(QString::fromStdString(results_->at(r)->arch.id), r);
+  const int ci = compare_->findData(keepCompare);
+  compare_->setCurrentIndex(ci >= 0 ? ci : 0);
+}
+
+QStringList TimeSeriesPanel::graphNames() const {
+  QStringList names;
+  for (int g = 0; g < plot_->graphCount(); ++g) names << plot_->graph(g)->name();
+  return names;
+}
+
+void TimeSeriesPanel::plotSeries(const TimeSeries& s, const QString& suffix, bool dashed, bool bands) {
+  const int timeColumn = findColumn(s, {"time_s", "t_s", "time"});
+  auto timeAt = [&](std::size_t i) {
+    return timeColumn >= 0 ? s.rows[i][static_cast<std::size_t>(timeColumn)] : static_cast<double>(i);
+  };
+  for (const Trace& t : traces()) {
+    const int c = findColumn(s, t.columns);
+    if (c < 0) continue;
+    QCPAxisRect* rect = t.power ? powerRect_ : plot_->axisRect();
+    QCPGraph* g = plot_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    QVector<double> x, y;
+    for (std::size_t i = 0; i < s.rows.size(); ++i) {
+      x << timeAt(i);
+      y << s.rows[i][static_cast<std::size_t>(c)] / (t.power ? 1000.0 : 1.0);
+    }
+    g->setData(x, y, true);
+    g->setPen(QPen(t.colour, dashed ? 1.4 : 1.8, dashed ? Qt::DashLine : Qt::SolidLine));
+    g->setName(QString::fromUtf8(t.name) + suffix);
+  }
+  const int modeColumn = findColumn(s, {"mode", "active_mode"});
+  if (!bands || modeColumn < 0 || s.rows.empty()) return;
+  // One band per stretch of constant mode along the top of the temperature plot.
+  std::size_t start = 0;
+  for (std::size_t i = 1; i <= s.rows.size(); ++i) {
+    const double mode = s.rows[start][static_cast<std::size_t>(modeColumn)];
+    if (i < s.rows.size() && s.rows[i][static_cast<std::size_t>(modeColumn)] == mode) continue;
+    auto* band = new QCPItemRect(plot_);
+    band->setClipAxisRect(plot_->axisRect());
+    for (QCPItemPosition* p : {band->topLeft, band->bottomRight}) {
+      p->setAxes(plot_->xAxis, plot_->yAxis);
+      p->setAxisRect(plot_->axisRect());
+      p->setTypeX(QCPItemPosition::ptPlotCoords);
+      p->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    }
+    const double t0 = timeAt(start), t1 = timeAt(i - 1) + (timeColumn >= 0 ? 0 : 1);
+    band->topLeft->setCoords(t0, 0.0);
+    band->bottomRight->setCoords(t1, 0.07);
+    QColor colour = groupColour(static_cast<int>(mode));
+    colour.setAlpha(110);
+    band->setBrush(colour);
+    band->setPen(Qt::NoPen);
+    auto* label = new QCPItemText(plot_);
+    label->setClipAxisRect(plot_->axisRect());
+    label->position->setAxes(plot_->xAxis, plot_->yAxis);
+    label->position->setAxisRect(plot_->axisRect());
+    label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords((t0 + t1) / 2, 0.035);
+    label->setText(tr("mode %1").arg(static_cast<int>(mode)));
+    label->setFont(QFont(font().family(), 7));
+    ++modeBands_;
+    start = i;
+  }
+}
+
+void TimeSeriesPanel::redraw() {
+  plot_->clearGraphs();
+  plot_->clearItems();
+  modeBands_ = 0;
+  const ArchitectureResult* r = results_->at(selection_->current());
+  const int s = scenario_->currentIndex();
+  auto seriesOf = [s](const ArchitectureResult* a) -> const ScenarioResult* {
+    if (!a || s < 0 || s >= static_cast<int>(a->scenarios.size())) return nullptr;
+    return &a->scenarios[static_cast<std::size_t>(s)];
+  };
+  const ScenarioResult* main = seriesOf(r);
+  if (!main) {
+    message_->setText(r ? tr("%1 has no results in this scenario.").arg(QString::fromStdString(r->arch.id))
+                        : tr("Select an architecture to see its time series."));
+  } else if (!main->ok) {
+    message_->setText(
+        tr("%1 failed in %2: %3")
+            .arg(QString::fromStdString(r->arch.id), scenario_->currentText(), QString::fromStdString(main->error)));
+  } else {
+    plotSeries(main->series, QStringLiteral(" (%1)").arg(QString::fromStdString(r->arch.id)), false, true);
+    QString text = tr("%1: energy %2 kWh, ΔT cabin %3 K, ΔT battery %4 K, t_heat %5")
+                       .arg(QString::fromStdString(r->arch.id))
+                       .arg(main->energy_kWh, 0, 'f', 3)
+                       .arg(main->deltaT_cabin_K, 0, 'f', 1)
+                       .arg(main->deltaT_battery_K, 0, 'f', 1)
+                       .arg(main->tHeat_s ? tr("%1 s").arg(*main->tHeat_s, 0, 'f', 0) : tr("not reached"));
+    const ArchitectureResult* other = results_->at(selection_->compare());
+    if (const ScenarioResult* second = other != r ? seriesOf(other) : nullptr; second && second->ok) {
+      plotSeries(second->series, QStringLiteral(" (%1)").arg(QString::fromStdString(other->arch.id)), true, false);
+      text += tr("; %1: energy %2 kWh").arg(QString::fromStdString(other->arch.id)).arg(second->energy_kWh, 0, 'f', 3);
+    }
+    message_->setText(text);
+  }
+  plot_->rescaleAxes();
+  powerRect_->axis(QCPAxis::atLeft)->rescale();
+  for (int g = 0; g < plot_->graphCount(); ++g)
+    if (plot_->graph(g)->valueAxis() == powerRect_->axis(QCPAxis::atLeft)) plot_->graph(g)->rescaleAxes(true);
+  plot_->replot();
+}
+
+}  // namespace tmsarch::ui

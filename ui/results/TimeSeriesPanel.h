@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+class QComboBox;
+class QCustomPlot;
+class QCPAxisRect;
+class QLabel;
+
+namespace tmsarch {
+struct TimeSeries;
+}
+
+namespace tmsarch::ui {
+
+class ArchitectureSelection;
+class StudyResults;
+
+// Time series of the current architecture in one scenario: cabin, battery
+// and drivetrain temperatures above, compressor power below, the active mode
+// as a coloured band; a second architecture can be overlaid (dashed).
+class TimeSeriesPanel : public QWidget {
+  Q_OBJECT
+ public:
+  TimeSeriesPanel(StudyResults* results, ArchitectureSelection* selection, QWidget* parent = nullptr);
+
+  QComboBox* scenarioChoice() const { return scenario_; }
+  QComboBox* compareChoice() const { return compare_; }
+  QCustomPlot* plot() const { return plot_; }
+  int modeBandCount() const { return modeBands_; }
+  // Names of the graphs drawn ("cabin", "battery", ... with " (arch-002)" for the overlay).
+  QStringList graphNames() const;
+
+ private:
+  void fillChoices();
+  void redraw();
+  void plotSeries(const TimeSeries& series, const QString& suffix, bool dashed, bool bands);
+
+  StudyResults* results_;
+  ArchitectureSelection* selection_;
+  QComboBox* scenario_;
+  QComboBox* compare_;
+  QCustomPlot* plot_;
+  QCPAxisRect* powerRect_ = nullptr;
+  QLabel* message_;
+  int modeBands_ = 0;
+};
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QTableWidget>
+#include <vector>
+
+#include "model/Scenario.h"
+
+namespace tmsarch::ui {
+
+class ProjectDocument;
+
+// The scenarios of one kind (fixed-mode tests or dynamic tests, SPEC 8) as
+// an editable table; each cell edit is one undoable project edit.
+class ScenarioTable : public QTableWidget {
+  Q_OBJECT
+ public:
+  ScenarioTable(ProjectDocument* document, Scenario::Kind kind, QWidget* parent = nullptr);
+
+  // Index into Project::scenarios of the current row, -1 when none.
+  int currentScenario() const;
+  int rowOfScenario(int scenario) const;
+  const std::vector<int>& scenarios() const { return scenarios_; }
+  Scenario::Kind kind() const { return kind_; }
+
+ signals:
+  void currentScenarioChanged(int scenario);
+
+ private:
+  void refresh();
+  void cellEdited(int row, int column);
+
+  ProjectDocument* document_;
+  Scenario::Kind kind_;
+  std::vector<int> scenarios_;  // row -> index into Project::scenarios
+  bool refreshing_ = false;
+};
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,9 @@
+#include "study/PipelineStages.h"
+
+namespace tmsarch::ui {
+
+StudyStages pipelineStages() {
+  return defaultStudyStages();
+}
+
+}  // namespace tmsarch::ui

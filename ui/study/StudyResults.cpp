@@ -1,0 +1,57 @@
+#include "study/StudyResults.h"
+
+namespace tmsarch::ui {
+
+StudyResults::StudyResults(QObject* parent) : QObject(parent) {}
+
+void StudyResults::begin(const Project& project) {
+  project_ = project;
+  architectures_.clear();
+  final_.reset();
+  emit reset();
+}
+
+void StudyResults::add(const ArchitectureResult& result) {
+  // Arrival order follows completion, not enumeration; keep a row per id.
+  if (rowOf(result.arch.id) >= 0) return;
+  emit architectureAboutToBeAdded(count());
+  architectures_.push_back(result);
+  emit architectureAdded(count() - 1);
+}
+
+void StudyResults::finish(const StudyResult& result) {
+  final_ = std::make_shared<const StudyResult>(result);
+  architectures_ = result.architectures;
+  emit reset();
+  emit finalized();
+}
+
+const ArchitectureResult* StudyResults::at(int row) const {
+  return row >= 0 && row < count() ? &architectures_[static_cast<std::size_t>(row)] : nullptr;
+}
+
+int StudyResults::rowOf(const std::string& architectureId) const {
+  for (int r = 0; r < count(); ++r)
+    if (architectures_[static_cast<std::size_t>(r)].arch.id == architectureId) return r;
+  return -1;
+}
+
+std::optional<double> StudyResults::metric(int row, StudyMetric m) const {
+  const ArchitectureResult* r = at(row);
+  if (!r) return std::nullopt;
+  return metricValue(project_, *r, m);
+}
+
+void ArchitectureSelection::setCurrent(int row) {
+  if (row == current_) return;
+  current_ = row;
+  emit currentChanged(row);
+}
+
+void ArchitectureSelection::setCompare(int row) {
+  if (row == compare_) return;
+  compare_ = row;
+  emit compareChanged(row);
+}
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <QObject>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "model/Project.h"
+#include "study/Study.h"
+#include "study/StudyMetrics.h"
+
+namespace tmsarch::ui {
+
+// The results the views show: architectures as they arrive from a running
+// study, replaced by the final ones (objective, Pareto flags) when it ends.
+// Rows are indices into architectures(); every view refers to an
+// architecture by its row.
+class StudyResults : public QObject {
+  Q_OBJECT
+ public:
+  explicit StudyResults(QObject* parent = nullptr);
+
+  // Starts over for a study of `project` (the snapshot the study runs on).
+  void begin(const Project& project);
+  void add(const ArchitectureResult& result);
+  void finish(const StudyResult& result);
+
+  const Project& project() const { return project_; }
+  const std::vector<ArchitectureResult>& architectures() const { return architectures_; }
+  int count() const { return static_cast<int>(architectures_.size()); }
+  const ArchitectureResult* at(int row) const;
+  int rowOf(const std::string& architectureId) const;  // -1 when absent
+  bool isFinal() const { return final_ != nullptr; }
+  const StudyResult* finalResult() const { return final_.get(); }
+
+  // Metric value of a row (StudyMetrics.h); unset when unknown.
+  std::optional<double> metric(int row, StudyMetric metric) const;
+
+ signals:
+  void reset();
+  void architectureAboutToBeAdded(int row);
+  void architectureAdded(int row);
+  void finalized();
+
+ private:
+  Project project_;
+  std::vector<ArchitectureResult> architectures_;
+  std::shared_ptr<const StudyResult> final_;
+};
+
+// Which architecture every view shows: the current one (table row, Pareto
+// point, architecture view) and an optional second for comparison.
+class ArchitectureSelection : public QObject {
+  Q_OBJECT
+ public:
+  explicit ArchitectureSelection(QObject* parent = nullptr) : QObject(parent) {}
+  int current() const { return current_; }
+  int compare() const { return compare_; }
+  void setCurrent(int row);
+  void setCompare(int row);
+
+ signals:
+  void currentChanged(int row);
+  void compareChanged(int row);
+
+ private:
+  int current_ = -1;
+  int compare_ = -1;
+};
+
+}  // namespace tmsarch::ui

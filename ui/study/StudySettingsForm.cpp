@@ -1,0 +1,72 @@
+#include "study/StudySettingsForm.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QSpinBox>
+
+#include "document/ProjectDocument.h"
+
+namespace tmsarch::ui {
+
+StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
+    : QWidget(parent),
+      document_(document),
+      sequences_(new QSpinBox),
+      seed_(new QSpinBox),
+      policy_(new QComboBox),
+      exhaustive_(new QCheckBox(tr("e&xhaustive search (memoized, budgeted)"))),
+      threads_(new QSpinBox),
+      multiway_(new QCheckBox(tr("report &multi-way valves"))) {
+  sequences_->setRange(1, 100000);
+  sequences_->setToolTip(tr("Random mode sequences sampled (the paper used 150)"));
+  seed_->setRange(0, 1 << 30);
+  seed_->setToolTip(tr("Seed of the sequence sampling; same seed, same architectures"));
+  for (BranchPolicy p : {BranchPolicy::First, BranchPolicy::Random, BranchPolicy::All})
+    policy_->addItem(QString::fromUtf8(policyName(p).data(), static_cast<qsizetype>(policyName(p).size())),
+                     static_cast<int>(p));
+  policy_->setToolTip(tr("How ties between minimum augmentations are broken"));
+  threads_->setRange(0, 256);
+  threads_->setSpecialValueText(tr("all cores"));
+  threads_->setToolTip(tr("Worker threads; results never depend on it"));
+  for (QSpinBox* s : {sequences_, seed_, threads_}) s->setKeyboardTracking(false);
+  auto* form = new QFormLayout(this);
+  form->addRow(tr("&Sequences"), sequences_);
+  form->addRow(tr("S&eed"), seed_);
+  form->addRow(tr("&Policy"), policy_);
+  form->addRow(exhaustive_);
+  form->addRow(tr("&Threads"), threads_);
+  form->addRow(multiway_);
+
+  auto edit = [this](const QString& what, auto change) { document_->edit(what, [&](Project& p) { change(p.study); }); };
+  connect(sequences_, &QSpinBox::valueChanged, this,
+          [edit](int v) { edit(tr("Change sequences"), [v](StudySettings& s) { s.sequences = v; }); });
+  connect(seed_, &QSpinBox::valueChanged, this, [edit](int v) {
+    edit(tr("Change seed"), [v](StudySettings& s) { s.seed = static_cast<std::uint64_t>(v); });
+  });
+  connect(policy_, &QComboBox::activated, this, [this, edit] {
+    const auto p = static_cast<BranchPolicy>(policy_->currentData().toInt());
+    edit(tr("Change policy"), [p](StudySettings& s) { s.policy = p; });
+  });
+  connect(exhaustive_, &QCheckBox::toggled, this,
+          [edit](bool on) { edit(tr("Change search"), [on](StudySettings& s) { s.exhaustive = on; }); });
+  connect(threads_, &QSpinBox::valueChanged, this,
+          [edit](int v) { edit(tr("Change threads"), [v](StudySettings& s) { s.threads = v; }); });
+  connect(multiway_, &QCheckBox::toggled, this,
+          [edit](bool on) { edit(tr("Change multi-way valves"), [on](StudySettings& s) { s.multiwayValves = on; }); });
+  connect(document_, &ProjectDocument::projectChanged, this, &StudySettingsForm::refresh);
+  refresh();
+}
+
+void StudySettingsForm::refresh() {
+  const StudySettings& s = document_->project().study;
+  const QSignalBlocker b1(sequences_), b2(seed_), b3(policy_), b4(exhaustive_), b5(threads_), b6(multiway_);
+  sequences_->setValue(s.sequences);
+  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, 1u << 30)));
+  policy_->setCurrentIndex(policy_->findData(static_cast<int>(s.policy)));
+  exhaustive_->setChecked(s.exhaustive);
+  threads_->setValue(s.threads);
+  multiway_->setChecked(s.multiwayValves);
+}
+
+}  // namespace tmsarch::ui

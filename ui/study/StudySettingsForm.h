@@ -1,0 +1,33 @@
+#pragma once
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QSpinBox;
+
+namespace tmsarch::ui {
+
+class ProjectDocument;
+
+// The study settings of the project (SPEC 3.4, 10): sampled sequences,
+// seed, branching policy, exhaustive search and threads.
+class StudySettingsForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit StudySettingsForm(ProjectDocument* document, QWidget* parent = nullptr);
+  QSpinBox* sequencesEdit() const { return sequences_; }
+
+ private:
+  void refresh();
+
+  ProjectDocument* document_;
+  QSpinBox* sequences_;
+  QSpinBox* seed_;
+  QComboBox* policy_;
+  QCheckBox* exhaustive_;
+  QSpinBox* threads_;
+  QCheckBox* multiway_;
+};
+
+}  // namespace tmsarch::ui

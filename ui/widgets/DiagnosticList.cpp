@@ -1,0 +1,27 @@
+#include "widgets/DiagnosticList.h"
+
+#include <QApplication>
+#include <QStyle>
+
+namespace tmsarch::ui {
+
+DiagnosticList::DiagnosticList(QWidget* parent) : QListWidget(parent) {
+  setWordWrap(true);
+  setMaximumHeight(90);
+  setVisible(false);
+}
+
+void DiagnosticList::setDiagnostics(const std::vector<Diagnostic>& diagnostics) {
+  clear();
+  const QIcon icon = QApplication::style()->standardIcon(QStyle::SP_MessageBoxWarning);
+  for (const auto& d : diagnostics) {
+    QString text = QString::fromStdString(d.message);
+    if (!d.fix.empty()) text += QStringLiteral(" — ") + QString::fromStdString(d.fix);
+    auto* item = new QListWidgetItem(icon, text, this);
+    item->setForeground(QColor(0xb0, 0x00, 0x20));
+    item->setToolTip(QString::fromStdString(d.format()));
+  }
+  setVisible(!diagnostics.empty());
+}
+
+}  // namespace tmsarch::ui

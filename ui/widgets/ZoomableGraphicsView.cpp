@@ -1,0 +1,80 @@
+#include "widgets/ZoomableGraphicsView.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QScrollBar>
+#include <QWheelEvent>
+
+namespace tmsarch::ui {
+
+ZoomableGraphicsView::ZoomableGraphicsView(QWidget* parent) : QGraphicsView(parent) {
+  setRenderHint(QPainter::Antialiasing);
+  setTransformationAnchor(AnchorUnderMouse);
+  setDragMode(NoDrag);
+  setToolTip(tr("Ctrl+wheel or +/- to zoom, 0 to fit, middle button to pan"));
+}
+
+void ZoomableGraphicsView::zoomBy(double factor) {
+  const double next = zoom() * factor;
+  if (next < 0.1 || next > 10) return;
+  scale(factor, factor);
+}
+
+void ZoomableGraphicsView::fitAll() {
+  if (!scene()) return;
+  fitInView(scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20), Qt::KeepAspectRatio);
+}
+
+void ZoomableGraphicsView::wheelEvent(QWheelEvent* event) {
+  if (event->modifiers() & Qt::ControlModifier) {
+    zoomBy(event->angleDelta().y() > 0 ? 1.15 : 1 / 1.15);
+    event->accept();
+    return;
+  }
+  QGraphicsView::wheelEvent(event);
+}
+
+void ZoomableGraphicsView::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoomBy(1.15); return;
+    case Qt::Key_Minus: zoomBy(1 / 1.15); return;
+    case Qt::Key_0: fitAll(); return;
+    default: QGraphicsView::keyPressEvent(event);
+  }
+}
+
+void ZoomableGraphicsView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton) {
+    panning_ = true;
+    lastPan_ = event->pos();
+    setCursor(Qt::ClosedHandCursor);
+    event->accept();
+    return;
+  }
+  QGraphicsView::mousePressEvent(event);
+}
+
+void ZoomableGraphicsView::mouseMoveEvent(QMouseEvent* event) {
+  if (panning_) {
+    const QPoint delta = event->pos() - lastPan_;
+    lastPan_ = event->pos();
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+    event->accept();
+    return;
+  }
+  QGraphicsView::mouseMoveEvent(event);
+}
+
+void ZoomableGraphicsView::mouseReleaseEvent(QMouseEvent* event) {
+  if (panning_ && event->button() == Qt::MiddleButton) {
+    panning_ = false;
+    unsetCursor();
+    event->accept();
+    return;
+  }
+  QGraphicsView::mouseReleaseEvent(event);
+}
+
+}  // namespace tmsarch::ui
