@@ -109,8 +109,11 @@ std::vector<Candidate> sampleOne(const EnumerationContext& ctx, const Enumeratio
     ExhaustiveSearch search(ctx, BranchPolicy::All, o.seed, {o.maxStates, o.timeLimit_s, cancel});
     std::vector<int> all(modes);
     std::iota(all.begin(), all.end(), 0);
-    search.run(all, order,
-               [&](const SequenceRun& leaf, std::int64_t) { out.push_back(finish(ctx, leaf, o.seed, policy)); });
+    std::unordered_set<std::string> seen;  // one copy of each architecture per sequence
+    search.run(all, order, [&](const SequenceRun& leaf, std::int64_t) {
+      Candidate c = finish(ctx, leaf, o.seed, policy);
+      if (seen.insert(c.form.encoding).second) out.push_back(std::move(c));
+    });
     if (!search.completed()) *complete = false;
     return out;
   }

@@ -34,7 +34,7 @@ class SplitMix64 {
 inline std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t index, std::uint64_t stream) {
   SplitMix64 mix(seed ^ (index * 0xd1b54a32d192ed03ull) ^ (stream * 0x8cb92ba72f3d8dd7ull));
   mix.next();
-  return mix.next();
+  return mix.next() >> 1;  // 63 bits: project and architecture files hold seeds as signed 64-bit
 }
 
 }  // namespace tmsarch

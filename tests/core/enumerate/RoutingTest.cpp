@@ -32,7 +32,8 @@ TEST(Routing, DefaultRunSatisfiesCycleConditionInEveryMode) {
     std::vector<int> degree(a.nodes.size(), 0);
     for (const auto& l : a.lines) ++degree[l.a], ++degree[l.b];
     for (std::size_t x = 0; x < a.nodes.size(); ++x) {
-      if (a.nodes[x].kind == ArchNode::Kind::Junction) EXPECT_GE(degree[x], 3) << a.id;
+      if (a.nodes[x].kind != ArchNode::Kind::Junction) continue;
+      EXPECT_GE(degree[x], 3) << a.id;
     }
   }
   // The discovery curve ends at the unique count and never decreases.
