@@ -2,6 +2,7 @@ add_library(tmsarch_valves STATIC
   ValvePlacer.h ValvePlacer.cpp
   ValveProblem.h ValveProblem.cpp
   ValveSearch.h ValveSearch.cpp
+  HittingSet.h HittingSet.cpp
   MultiwayValves.h MultiwayValves.cpp
   ArchitectureComplexity.h ArchitectureComplexity.cpp
 )

@@ -1,7 +1,6 @@
 #include "valves/ValveProblem.h"
 
 #include <algorithm>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -24,6 +23,14 @@ int findRoot(std::vector<int>& parent, int x) {
   return x;
 }
 
+// Reused buffers: the search calls the BFS thousands of times per
+// architecture, and allocation dominated its cost.
+struct BfsScratch {
+  std::vector<int> dist, viaLine, viaNode, ring;
+  std::vector<char> done;
+};
+thread_local BfsScratch scratch;
+
 // Shortest path by the number of branchable lines (0-1 BFS) from any node
 // with dist 0 in `sources` to the first node for which `isTarget` holds,
 // through open lines and never through `avoid`. Returns the lines of the
@@ -32,38 +39,51 @@ template <class IsTarget>
 std::vector<int> zeroOneBfs(const ValveProblem& p, const std::vector<int>& sources, IsTarget isTarget, int avoid,
                             const std::vector<char>& open, const std::vector<char>& branchable, bool* reached) {
   const int inf = std::numeric_limits<int>::max();
-  std::vector<int> dist(p.nodeCount, inf), viaLine(p.nodeCount, -1), viaNode(p.nodeCount, -1);
-  std::deque<int> queue;
-  for (int s : sources) {
-    dist[s] = 0;
-    queue.push_back(s);
+  BfsScratch& s = scratch;
+  s.dist.assign(p.nodeCount, inf);
+  s.viaLine.assign(p.nodeCount, -1);
+  s.viaNode.assign(p.nodeCount, -1);
+  s.done.assign(p.nodeCount, 0);
+  // Every push is a source or a relaxation along one direction of a line.
+  const std::size_t capacity = sources.size() + 2 * p.lineA.size() + 1;
+  s.ring.resize(capacity);
+  std::size_t head = 0, size = 0;
+  auto pushBack = [&](int v) { s.ring[(head + size++) % capacity] = v; };
+  auto pushFront = [&](int v) {
+    head = (head + capacity - 1) % capacity;
+    s.ring[head] = v;
+    ++size;
+  };
+  for (int src : sources) {
+    s.dist[src] = 0;
+    pushBack(src);
   }
-  std::vector<char> done(p.nodeCount, 0);
   *reached = false;
-  while (!queue.empty()) {
-    int u = queue.front();
-    queue.pop_front();
-    if (done[u]) continue;
-    done[u] = 1;
+  while (size > 0) {
+    const int u = s.ring[head];
+    head = (head + 1) % capacity;
+    --size;
+    if (s.done[u]) continue;
+    s.done[u] = 1;
     if (isTarget(u)) {
       std::vector<int> path;
-      for (int x = u; viaLine[x] >= 0; x = viaNode[x]) path.push_back(viaLine[x]);
+      for (int x = u; s.viaLine[x] >= 0; x = s.viaNode[x]) path.push_back(s.viaLine[x]);
       *reached = true;
       return path;
     }
     for (int l : p.incident[u]) {
       if (!open[l]) continue;
-      int v = p.lineA[l] == u ? p.lineB[l] : p.lineA[l];
+      const int v = p.lineA[l] == u ? p.lineB[l] : p.lineA[l];
       if (v == avoid) continue;
-      int w = branchable[l] ? 1 : 0;
-      if (dist[u] + w < dist[v]) {
-        dist[v] = dist[u] + w;
-        viaLine[v] = l;
-        viaNode[v] = u;
+      const int w = branchable[l] ? 1 : 0;
+      if (s.dist[u] + w < s.dist[v]) {
+        s.dist[v] = s.dist[u] + w;
+        s.viaLine[v] = l;
+        s.viaNode[v] = u;
         if (w)
-          queue.push_back(v);
+          pushBack(v);
         else
-          queue.push_front(v);
+          pushFront(v);
       }
     }
   }
@@ -160,7 +180,8 @@ ValveProblem makeValveProblem(const Project& project, const Architecture& arch) 
 }
 
 std::vector<ValveViolation> modeViolations(const Project& project, const ValveProblem& p, int mode,
-                                           const std::vector<char>& open, const std::vector<char>& branchable) {
+                                           const std::vector<char>& open, const std::vector<char>& branchable,
+                                           bool describe) {
   const auto& label = p.modes[mode].label;
   std::vector<ValveViolation> out;
   std::vector<int> parent(p.nodeCount);
@@ -190,8 +211,9 @@ std::vector<ValveViolation> modeViolations(const Project& project, const ValvePr
       v.mode = mode;
       addBranchable(path, branchable, v.branchable);
       normalize(v.branchable);
-      v.reason = "groups " + groupName(project, p, mode, g) + " and " + groupName(project, p, mode, label[n]) +
-                 " share coolant";
+      if (describe)
+        v.reason = "groups " + groupName(project, p, mode, g) + " and " + groupName(project, p, mode, label[n]) +
+                   " share coolant";
       out.push_back(std::move(v));
     }
   }
@@ -228,8 +250,9 @@ std::vector<ValveViolation> modeViolations(const Project& project, const ValvePr
     addBranchable(cycle, branchable, v.branchable);
     addBranchable(toGroup, branchable, v.branchable);
     normalize(v.branchable);
-    v.reason =
-        project.components[p.component[c]].id + " (idle) lies on a loop with group " + groupName(project, p, mode, g);
+    if (describe)
+      v.reason =
+          project.components[p.component[c]].id + " (idle) lies on a loop with group " + groupName(project, p, mode, g);
     out.push_back(std::move(v));
   }
   return out;

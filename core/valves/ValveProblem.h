@@ -46,7 +46,9 @@ struct ValveViolation {
 // per idle component on a loop). `open[l]` says whether line l is open in the
 // mode; `branchable[l]` whether closing it is still an option (it is then
 // part of a witness), which lines on O_i never are.
+// `describe` = false leaves the reasons empty (the search needs only witnesses).
 std::vector<ValveViolation> modeViolations(const Project& project, const ValveProblem& problem, int mode,
-                                           const std::vector<char>& open, const std::vector<char>& branchable);
+                                           const std::vector<char>& open, const std::vector<char>& branchable,
+                                           bool describe = true);
 
 }  // namespace tmsarch

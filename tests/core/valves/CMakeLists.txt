@@ -1,3 +1,3 @@
 tmsarch_add_gtest(test_valves
-  SOURCES HandArchitectures.h HandArchitectures.cpp ValvePlacerTest.cpp MultiwayValvesTest.cpp
+  SOURCES HandArchitectures.h HandArchitectures.cpp ValvePlacerTest.cpp MultiwayValvesTest.cpp HittingSetTest.cpp
   LIBS tmsarch_valves)

@@ -207,6 +207,16 @@ TEST(ValvePlacer, MatchesBruteForceOnRandomSmallArchitectures) {
     withValves += count > 0;
     ASSERT_EQ(count, best) << "trial " << trial;
     ASSERT_TRUE(naiveFeasible(placed, maskOf(placed))) << "trial " << trial;
+    // Both exact methods agree with the brute force.
+    const ValveProblem problem = makeValveProblem(rc.project, rc.arch);
+    for (auto method : {ValveSearchMethod::ImplicitHittingSet, ValveSearchMethod::WitnessBranchAndBound}) {
+      const ValveSearchResult r = findMinimumValves(rc.project, problem, method);
+      ASSERT_TRUE(r.feasible);
+      std::uint32_t mask = 0;
+      for (int l : r.valves) mask |= 1u << l;
+      ASSERT_EQ(static_cast<int>(r.valves.size()), best) << "trial " << trial << " method " << static_cast<int>(method);
+      ASSERT_TRUE(naiveFeasible(rc.arch, mask)) << "trial " << trial << " method " << static_cast<int>(method);
+    }
   }
   // The generator must exercise the search, not only trivial cases.
   EXPECT_GT(feasibleCases, 100);

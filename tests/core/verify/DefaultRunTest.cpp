@@ -5,6 +5,8 @@
 #include "enumerate/Enumerator.h"
 #include "model/ProjectFile.h"
 #include "valves/ValvePlacer.h"
+#include "valves/ValveProblem.h"
+#include "valves/ValveSearch.h"
 #include "verify/Verifier.h"
 
 namespace tmsarch {
@@ -21,6 +23,13 @@ TEST(DefaultRun, EveryArchitectureOfThe150SequenceRunVerifies) {
   ASSERT_FALSE(result.architectures.empty());
   std::set<int> valveCounts;
   for (Architecture arch : result.architectures) {
+    // The two exact valve searches agree on the optimum.
+    const ValveProblem problem = makeValveProblem(project, arch);
+    const auto hitting = findMinimumValves(project, problem, ValveSearchMethod::ImplicitHittingSet);
+    const auto branching = findMinimumValves(project, problem, ValveSearchMethod::WitnessBranchAndBound);
+    EXPECT_EQ(hitting.valves.size(), branching.valves.size()) << arch.id;
+    EXPECT_TRUE(isFeasibleValveSet(project, problem, std::vector<char>(arch.lines.size(), 0)) ==
+                hitting.valves.empty());
     placeValves(project, arch);
     valveCounts.insert(arch.complexity.valves);
     const VerificationReport report = verifyArchitecture(project, arch);
