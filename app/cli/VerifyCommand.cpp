@@ -35,7 +35,8 @@ int verifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
     try {
       arch = loadArchitecture(*project, file);
     } catch (const InputError& e) {
-      err << formatDiagnostics(e.diagnostics());
+      const std::string text = formatDiagnostics(e.diagnostics());
+      err << text << (text.empty() || text.back() != '\n' ? "\n" : "");
       badInput = true;
       continue;
     }
