@@ -5,6 +5,7 @@ add_library(tmsarch_sim STATIC
   PiController.h
   ModeSelector.h ModeSelector.cpp
   CvodeIntegrator.h CvodeIntegrator.cpp
+  FastSerialVector.h FastSerialVector.cpp
   ScenarioResult.h
   Simulator.h Simulator.cpp
   TimeSeriesCsv.h TimeSeriesCsv.cpp

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/FastSerialVector.h"
+
 namespace tmsarch {
 namespace {
 
@@ -92,6 +94,7 @@ CvodeIntegrator::CvodeIntegrator(int size, Rhs rhs, double relativeTolerance,
   impl_->rtol = relativeTolerance;
   SUNContext_Create(nullptr, &impl_->context);
   impl_->y = N_VNew_Serial(size, impl_->context);
+  useFastSerialOperations(impl_->y);
   impl_->abstol = N_VNew_Serial(size, impl_->context);
   double* a = N_VGetArrayPointer(impl_->abstol);
   for (int i = 0; i < size; ++i) a[i] = absoluteTolerance.at(i);

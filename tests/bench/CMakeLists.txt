@@ -2,6 +2,11 @@
 # source exists, so areas add theirs without touching the others.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/SimBench.cpp")
   add_executable(sim_bench SimBench.cpp)
-  target_link_libraries(sim_bench PRIVATE tmsarch_sim tmsarch_plant tmsarch_valves tmsarch_enumerate
+  target_link_libraries(sim_bench PRIVATE tmsarch_sim tmsarch_hydraulics tmsarch_plant tmsarch_valves tmsarch_enumerate
+                        benchmark::benchmark tmsarch_warnings)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ValvesBench.cpp")
+  add_executable(valves_bench ValvesBench.cpp)
+  target_link_libraries(valves_bench PRIVATE tmsarch_verify tmsarch_valves tmsarch_enumerate
                         benchmark::benchmark tmsarch_warnings)
 endif()

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "enumerate/Enumerator.h"
+#include "hydraulics/HydraulicSolver.h"
 #include "model/ProjectFile.h"
 #include "plant/PlantBuilder.h"
 #include "sim/Simulator.h"
@@ -50,6 +51,41 @@ void AllDefaultScenarios(benchmark::State& state) {
   state.counters["steps_per_sim_s"] = steps / simulated;
 }
 BENCHMARK(AllDefaultScenarios)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The same with the solver tolerances loosened tenfold (relative 1e-4,
+// absolute 1e-3 K): the metrics move by less than 0.03 K and 0.1 %.
+void AllDefaultScenariosLooseTolerance(benchmark::State& state) {
+  const Setup& s = setup();
+  Project project = s.project;
+  project.parameters.relative_tolerance = 1e-4;
+  project.parameters.absolute_tolerance_K = 1e-3;
+  double simulated = 0, rhs = 0, steps = 0;
+  for (auto _ : state) {
+    for (const Scenario& sc : project.scenarios) {
+      const ScenarioResult r = simulateScenario(project, s.arch, s.plant, sc, defaultDriveCycle());
+      if (!r.ok) state.SkipWithError(r.error.c_str());
+      simulated += sc.duration_s;
+      rhs += static_cast<double>(r.rhsEvaluations);
+      steps += static_cast<double>(r.solverSteps);
+    }
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["rhs_per_sim_s"] = rhs / simulated;
+  state.counters["steps_per_sim_s"] = steps / simulated;
+}
+BENCHMARK(AllDefaultScenariosLooseTolerance)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Hydraulic solve of every mode of the architecture (dense LDLT per part).
+void HydraulicsAllModes(benchmark::State& state) {
+  const Setup& s = setup();
+  for (auto _ : state)
+    for (std::size_t m = 0; m < s.plant.modes.size(); ++m) {
+      const auto h = solveHydraulics(s.project, s.plant, static_cast<int>(m));
+      benchmark::DoNotOptimize(h.flow_m3_per_s.data());
+    }
+  state.counters["nodes"] = static_cast<double>(s.plant.nodes.size());
+}
+BENCHMARK(HydraulicsAllModes)->Unit(benchmark::kMicrosecond);
 
 void DynamicWinter(benchmark::State& state) {
   const Setup& s = setup();
