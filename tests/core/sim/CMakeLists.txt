@@ -1,8 +1,15 @@
 tmsarch_add_gtest(test_sim
-  SOURCES DriveCycleTest.cpp ThermalModelTest.cpp SimulatorTest.cpp ModeSelectorTest.cpp
+  SOURCES DriveCycleTest.cpp ThermalModelTest.cpp SimulatorTest.cpp ModeSelectorTest.cpp VehicleModelTest.cpp
   LIBS tmsarch_sim)
 
 # The full pipeline (enumerate, valves, plant, simulate) on enumerated architectures.
 tmsarch_add_gtest(test_sim_end_to_end
   SOURCES EndToEndTest.cpp
   LIBS tmsarch_sim tmsarch_plant tmsarch_valves tmsarch_enumerate)
+
+# The simulate and cycle subcommands, run in-process.
+if(TARGET tmsarch_cli_commands)
+  tmsarch_add_gtest(test_sim_commands
+    SOURCES CommandsTest.cpp
+    LIBS tmsarch_cli_commands)
+endif()

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "Commands.h"
+#include "enumerate/Enumerator.h"
+#include "model/ArchitectureFile.h"
+#include "model/ProjectFile.h"
+#include "valves/ValvePlacer.h"
+
+namespace tmsarch::cli {
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("tmsarch-sim-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(CycleCommand, PrintsTheStatisticsOfTheStandIn) {
+  std::ostringstream out, err;
+  ASSERT_EQ(cycleCommand({}, out, err), kExitOk) << err.str();
+  EXPECT_NE(out.str().find("duration_s     596.0"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("max_kmh        129.20"), std::string::npos);
+  EXPECT_NE(out.str().find("stops          4"), std::string::npos);
+  EXPECT_NE(out.str().find("stand-in"), std::string::npos);
+}
+
+TEST(CycleCommand, BadFileExitsTwoNamingTheLine) {
+  const auto dir = scratch("cycle");
+  const auto file = (dir / "bad.csv").string();
+  std::ofstream(file) << "time_s,speed_kmh\n0,0\n1,5\n1,6\n";
+  std::ostringstream out, err;
+  EXPECT_EQ(cycleCommand({file}, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find(file + ":line 4"), std::string::npos) << err.str();
+}
+
+TEST(SimulateCommand, WritesMetricsAndTimeSeries) {
+  const Project project = defaultProject();
+  std::vector<int> sequence;
+  for (const auto& m : project.modes) sequence.push_back(m.number);
+  Architecture arch = architectureFromSequence(project, sequence, BranchPolicy::First);
+  arch.id = "arch-test";
+  placeValves(project, arch);
+  const auto dir = scratch("simulate");
+  const auto archFile = (dir / "arch.json").string();
+  saveArchitecture(project, arch, archFile);
+  std::ostringstream out, err;
+  ASSERT_EQ(
+      simulateCommand({"--arch", archFile, "--scenario", "fixed-mode-6", "--out", (dir / "out").string()}, out, err),
+      kExitOk)
+      << err.str();
+  std::ifstream in(dir / "out" / "metrics.json");
+  const auto metrics = nlohmann::json::parse(in);
+  ASSERT_EQ(metrics["scenarios"].size(), 1u);
+  const auto& m = metrics["scenarios"][0];
+  EXPECT_EQ(m["scenario"], "fixed-mode-6");
+  EXPECT_TRUE(m["ok"].get<bool>());
+  EXPECT_EQ(m["modes_visited"], nlohmann::json::array({6}));
+  EXPECT_LT(m["energy_balance_residual"].get<double>(), 1e-3);
+  std::ifstream csv(dir / "out" / "fixed-mode-6.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,mode,speed_kmh,T_cabin_C", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 601);
+
+  std::ostringstream out2, err2;
+  EXPECT_EQ(simulateCommand({"--arch", archFile, "--scenario", "nope", "--out", (dir / "o2").string()}, out2, err2),
+            kExitBadInput);
+  EXPECT_NE(err2.str().find("no scenario 'nope'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tmsarch::cli
