@@ -10,3 +10,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ValvesBench.cpp")
   target_link_libraries(valves_bench PRIVATE tmsarch_verify tmsarch_valves tmsarch_enumerate
                         benchmark::benchmark tmsarch_warnings)
 endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/EnumerateBench.cpp")
+  add_executable(enumerate_bench EnumerateBench.cpp)
+  target_link_libraries(enumerate_bench PRIVATE tmsarch_enumerate benchmark::benchmark tmsarch_warnings)
+endif()
