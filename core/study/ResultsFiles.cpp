@@ -1,9 +1,12 @@
 #include "study/ResultsFiles.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +14,7 @@
 #include "model/ArchitectureFile.h"
 #include "model/AtomicFile.h"
 #include "model/Diagnostic.h"
+#include "study/ParallelFor.h"
 #include "study/Pareto.h"
 #include "study/StudyMetrics.h"
 #include "study/TextJoin.h"
@@ -54,7 +58,11 @@ json scenarioJson(const ScenarioResult& r) {
   j["energy_kWh"] = metric(r.energy_kWh);
   j["t_heat_s"] = r.ok ? optionalNumber(r.tHeat_s) : json(nullptr);
   j["modes_visited"] = r.modesVisited;
+  j["compressor_energy_kWh"] = metric(r.compressorEnergy_kWh);
+  j["pump_energy_kWh"] = metric(r.pumpEnergy_kWh);
+  j["heater_energy_kWh"] = metric(r.heaterEnergy_kWh);
   j["fan_energy_kWh"] = metric(r.fanEnergy_kWh);
+  j["t_comfort_C"] = metric(r.tComfort_C);
   j["mean_cop"] = metric(r.meanCop);
   j["energy_balance_residual"] = metric(r.energyBalanceResidual);
   return j;
@@ -191,13 +199,16 @@ std::string timeSeriesCsv(const TimeSeries& series) {
   std::string out;
   for (const std::string& column : series.columns) appendItem(out, ",", csvField(column));
   out += "\n";
+  // Six significant digits (0.001 K at 20 C, 0.1 W at 6 kW) keep the files
+  // a third the size of full precision; to_chars keeps writing them fast.
   char buffer[32];
+  out.reserve(out.size() + series.rows.size() * series.columns.size() * 9);
   for (const auto& row : series.rows) {
     for (std::size_t c = 0; c < row.size(); ++c) {
       if (c) out += ',';
       if (std::isfinite(row[c])) {
-        std::snprintf(buffer, sizeof buffer, "%.7g", row[c]);
-        out += buffer;
+        auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, row[c], std::chars_format::general, 6);
+        if (ec == std::errc()) out.append(buffer, end);
       }
     }
     out += "\n";
@@ -222,7 +233,7 @@ std::string timeSeriesFileName(const std::string& archId, const std::string& sce
   return name + ".csv";
 }
 
-void writeStudyFiles(const Project& project, const StudyResult& study, const std::string& dir) {
+void writeStudyFiles(const Project& project, const StudyResult& study, const std::string& dir, int threads) {
   namespace fs = std::filesystem;
   const fs::path root(dir);
   ensureDirectory(root / "architectures");
@@ -232,11 +243,27 @@ void writeStudyFiles(const Project& project, const StudyResult& study, const std
   writeFileAtomically((root / "results.json").string(), serializeStudyResults(project, study));
   writeFileAtomically((root / "results.csv").string(), studyResultsCsv(project, study));
   writeFileAtomically((root / "run.json").string(), serializeRunInfo(study));
+  // The time series are most of the bytes: format and write them in parallel.
+  std::vector<std::pair<const ArchitectureResult*, const ScenarioResult*>> runs;
   for (const ArchitectureResult& r : study.architectures)
     for (const ScenarioResult& s : r.scenarios)
-      if (!s.series.columns.empty())
-        writeFileAtomically((root / "timeseries" / timeSeriesFileName(r.arch.id, s.scenario)).string(),
-                            timeSeriesCsv(s.series));
+      if (!s.series.columns.empty()) runs.emplace_back(&r, &s);
+  std::mutex mutex;
+  std::exception_ptr failure;
+  parallelFor(
+      runs.size(), threads,
+      [&](std::size_t i) {
+        try {
+          writeFileAtomically(
+              (root / "timeseries" / timeSeriesFileName(runs[i].first->arch.id, runs[i].second->scenario)).string(),
+              timeSeriesCsv(runs[i].second->series));
+        } catch (...) {
+          std::lock_guard lock(mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      },
+      nullptr);
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace tmsarch

@@ -220,11 +220,19 @@ ReportTable groupsTable(const Project& p, const Architecture& arch) {
       std::string group = "{";
       group += componentList(p, g.components);
       group += "}";
-      if (g.pump >= 0) group += " (" + p.components[g.pump].id + ")";
+      if (g.pump >= 0) {
+        group += " (";
+        group += p.components[g.pump].id;
+        group += ")";
+      }
       appendItem(groups, "  ", group);
     }
     std::string closed;
-    for (int line : m.closedValves) appendItem(closed, " ", "L" + std::to_string(line));
+    for (int line : m.closedValves) {
+      std::string name = "L";
+      name += std::to_string(line);
+      appendItem(closed, " ", name);
+    }
     t.rows.push_back({std::to_string(m.mode), groups, closed.empty() ? "-" : closed});
   }
   return t;

@@ -232,7 +232,7 @@ std::string renderCategoryChart(const CategoryChart& chart) {
           break;
         }
         case CategoryChart::Style::Markers:
-          out += "<circle cx=\"" + fmt(cx) + "\" cy=\"" + fmt(mapY(y, f, v)) + "\" r=\"3.5\" fill=\"" + color +
+          out += "<circle cx=\"" + fmt(cx) + "\" cy=\"" + fmt(mapY(y, f, v)) + "\" r=\"4\" fill=\"" + color +
                  "\" stroke=\"#ffffff\" stroke-width=\"0.5\"/>\n";
           break;
       }
@@ -258,6 +258,11 @@ std::string renderXYChart(const XYChart& chart) {
     }
   }
   if (!std::isfinite(xlo)) xlo = 0, xhi = 1, ylo = 0, yhi = 1;
+  // A margin of 5 % keeps markers and their labels off the frame.
+  const double dx = (xhi - xlo) * 0.05, dy = (yhi - ylo) * 0.05;
+  xhi += dx, yhi += dy;
+  if (!chart.xFromZero) xlo -= dx;
+  if (!chart.yFromZero) ylo -= dy;
   Axis x = makeAxis(xlo, xhi, chart.xFromZero);
   Axis y = makeAxis(ylo, yhi, chart.yFromZero);
   Frame f{70, 40, chart.width - 20 - legendWidth(names), chart.height - 46.0};
