@@ -16,6 +16,12 @@ endforeach()
 target_include_directories(tmsarch_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tmsarch_cli_commands PUBLIC tmsarch_core PRIVATE tmsarch_warnings)
 
+# The study command writes the PDF report when the Qt report library is built.
+if(TARGET tmsarch_report)
+  target_link_libraries(tmsarch_cli_commands PRIVATE tmsarch_report)
+  target_compile_definitions(tmsarch_cli_commands PRIVATE TMSARCH_HAVE_REPORT_PDF)
+endif()
+
 add_executable(tmsarch-cli main.cpp)
 target_link_libraries(tmsarch-cli PRIVATE tmsarch_cli_commands tmsarch_warnings)
 install(TARGETS tmsarch-cli RUNTIME DESTINATION bin)
