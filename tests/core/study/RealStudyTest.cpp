@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "model/ProjectFile.h"
+#include "study/ResultsFiles.h"
+#include "study/Study.h"
+
+namespace tmsarch {
+namespace {
+
+// The whole pipeline on the real stages with a few sequences.
+StudyOptions smallStudy(int threads) {
+  StudyOptions options;
+  options.threads = threads;
+  options.sequences = 3;
+  options.seed = 11;
+  return options;
+}
+
+TEST(RealStudy, ResultsJsonIsIdenticalForOneAndTwoThreads) {
+  const Project& p = defaultProject();
+  StudyResult one = runStudy(p, smallStudy(1));
+  StudyResult two = runStudy(p, smallStudy(2));
+  ASSERT_FALSE(one.architectures.empty());
+  EXPECT_EQ(serializeStudyResults(p, one), serializeStudyResults(p, two));
+  EXPECT_EQ(studyResultsCsv(p, one), studyResultsCsv(p, two));
+
+  // Every verified architecture ran every scenario, Eq. 9 holds on the
+  // stored terms, and the front is not empty.
+  bool anyPareto = false;
+  for (const ArchitectureResult& a : one.architectures) {
+    ASSERT_TRUE(a.verified) << a.arch.id << " " << a.error;
+    ASSERT_EQ(a.scenarios.size(), p.scenarios.size());
+    for (const ScenarioResult& s : a.scenarios) EXPECT_TRUE(s.ok) << a.arch.id << " " << s.scenario << ": " << s.error;
+    ASSERT_TRUE(a.objective);
+    EXPECT_NEAR(*a.objective,
+                a.terms.energy_kWh / one.objective.maxEnergy_kWh + a.terms.tHeat_s / one.objective.maxTHeat_s, 1e-12);
+    EXPECT_GT(a.arch.complexity.factor, 0);
+    anyPareto = anyPareto || a.pareto;
+  }
+  EXPECT_TRUE(anyPareto);
+}
+
+TEST(RealStudy, CancellingMidSimulationReturnsWithinHalfASecond) {
+  const Project& p = defaultProject();
+  CancelFlag cancel{false};
+  std::atomic<bool> simulating{false};
+  StudyCallbacks callbacks;
+  callbacks.progress = [&](const ProgressReport& r) {
+    if (r.stage == "simulate" && r.done >= 1) simulating = true;
+  };
+  StudyOptions options = smallStudy(2);
+  options.sequences = 20;
+  StudyResult result;
+  std::chrono::steady_clock::time_point returned;
+  std::thread worker([&] {
+    result = runStudy(p, options, callbacks, &cancel);
+    returned = std::chrono::steady_clock::now();
+  });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!simulating && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const auto cancelledAt = std::chrono::steady_clock::now();
+  cancel = true;
+  worker.join();
+  ASSERT_TRUE(simulating) << "the study never reached the simulation stage";
+  const double latency = std::chrono::duration<double>(returned - cancelledAt).count();
+  EXPECT_LT(latency, 0.5);
+  EXPECT_TRUE(result.cancelled);
+}
+
+}  // namespace
+}  // namespace tmsarch
