@@ -39,6 +39,20 @@ std::vector<LayoutPoint> parseSpline(const std::string& pos) {
   return points;
 }
 
+// DOT's "\\n" line break as a real newline, ready to draw.
+std::string unescapeLabel(const std::string& dotLabel) {
+  std::string out;
+  for (std::size_t i = 0; i < dotLabel.size(); ++i) {
+    if (dotLabel[i] == '\\' && i + 1 < dotLabel.size() && dotLabel[i + 1] == 'n') {
+      out += '\n';
+      ++i;
+    } else {
+      out += dotLabel[i];
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ArchitectureLayout layoutArchitecture(const Project& project, const Architecture& arch, const ArchitectureView& view,
@@ -77,7 +91,7 @@ ArchitectureLayout layoutArchitecture(const Project& project, const Architecture
       if (parsePoint(attribute(gn, "pos"), &p)) node.centre = toScene(p);
       node.width = std::atof(attribute(gn, "width").c_str()) * kPointsPerInch;
       node.height = std::atof(attribute(gn, "height").c_str()) * kPointsPerInch;
-      node.label = attribute(gn, "label");
+      node.label = unescapeLabel(attribute(gn, "label"));
     }
     out.nodes.push_back(std::move(node));
   }

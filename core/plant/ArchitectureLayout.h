@@ -20,7 +20,7 @@ struct LayoutPoint {
 struct NodeLayout {
   int archNode = -1;
   std::string id;     // "LCC", "J3"
-  std::string label;  // as drawn ("LCC\npump")
+  std::string label;  // as drawn, lines split by '\n' ("LCC", "pump")
   bool component = false;
   bool pumped = false;
   int group = -1;  // in a mode view: the group index in ModeRouting, -1 idle or junction

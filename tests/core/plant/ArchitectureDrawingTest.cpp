@@ -121,6 +121,8 @@ TEST(ArchitectureLayout, EveryNodeAndEdgeIsPlacedAndEdgesMeetTheirNodes) {
     EXPECT_FALSE(layout.edges[8].closed);
     EXPECT_EQ(layout.edges[8].group, 0);  // mode 3: BAT with DT and RAD2
     EXPECT_TRUE(layout.nodes[0].pumped);  // LCC
+    EXPECT_EQ(layout.nodes[0].label, "LCC\npump");
+    EXPECT_EQ(layout.nodes[2].label, "CAB");
     EXPECT_EQ(layout.nodes[0].group, 1);
   }
 }
