@@ -21,6 +21,17 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// Several lines as one DOT string, joined by DOT's "\\n" line break.
+std::string quotedLines(const std::vector<std::string>& lines) {
+  std::string joined;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string one = quoted(lines[i]);
+    if (i) joined += "\\n";
+    joined += one.substr(1, one.size() - 2);
+  }
+  return "\"" + joined + "\"";
+}
+
 constexpr const char* kClosedColour = "#b0b0b0";
 constexpr const char* kIdleFill = "#e6e6e6";
 constexpr const char* kComponentFill = "#dce9f7";
@@ -76,7 +87,7 @@ std::string architectureToDot(const Project& project, const Architecture& arch, 
       std::string fill = kComponentFill;
       if (modeView) fill = state.nodeGroup[n] >= 0 ? groupColour(state.nodeGroup[n]) + "40" : kIdleFill;
       dot << "class=\"component\", shape=box, style=\"rounded,filled\", fillcolor=" << quoted(fill)
-          << ", label=" << quoted(pumped ? id + "\\npump" : id);
+          << ", label=" << (pumped ? quotedLines({id, "pump"}) : quoted(id));
       if (pumped) dot << ", peripheries=2";
       if (modeView && state.nodeGroup[n] >= 0) dot << ", color=" << quoted(groupColour(state.nodeGroup[n]));
     } else {
