@@ -66,6 +66,7 @@ void checkSize(const Project& project, const std::string& file, bool exhaustive)
 class UniqueSet {
  public:
   explicit UniqueSet(EnumerationResult& result) : result_(result) {}
+  bool contains(const std::string& encoding) const { return seen_.count(encoding) > 0; }
   void offer(Candidate&& c, std::int64_t explored) {
     if (!seen_.insert(c.form.encoding).second) return;
     char id[32];
@@ -74,15 +75,20 @@ class UniqueSet {
     result_.architectures.push_back(std::move(c.arch));
     point(explored);
   }
+  // A step curve: the first and the latest point of every run of equal
+  // unique counts.
   void point(std::int64_t explored) {
     const auto unique = static_cast<std::int64_t>(result_.architectures.size());
     auto& d = result_.discovery;
-    if (!d.empty() && d.back().unique == unique) {
-      d.back().explored = std::max(d.back().explored, explored);
-      if (d.size() >= 2 && d[d.size() - 2].unique == unique) d.erase(d.end() - 2);
-      return;
+    const bool runOfTwo = d.size() >= 2 && d[d.size() - 2].unique == d.back().unique;
+    if (!d.empty() && d.back().explored == explored) {
+      d.back().unique = unique;
+      if (d.size() >= 2 && d[d.size() - 2].unique == unique) d.pop_back();
+    } else if (!d.empty() && d.back().unique == unique && runOfTwo) {
+      d.back().explored = explored;
+    } else {
+      d.push_back({explored, unique});
     }
-    d.push_back({explored, unique});
   }
 
  private:
@@ -190,6 +196,8 @@ void exhaustive(const EnumerationContext& ctx, const EnumerationOptions& o, cons
   search.run(all, {}, [&](const SequenceRun& leaf, std::int64_t states) {
     ++leaves;
     const auto before = result.architectures.size();
+    // Most leaves repeat an architecture: route and measure only new ones.
+    if (unique.contains(canonicalForm(reduceGraphOnly(ctx.project, leaf.graph)).encoding)) return;
     unique.offer(finish(ctx, leaf, o.seed, "exhaustive"), states);
     if (progress && (result.architectures.size() != before || (leaves & 255) == 0))
       progress(

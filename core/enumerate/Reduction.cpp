@@ -29,8 +29,10 @@ struct EdgeList {
 
 }  // namespace
 
-Architecture reduceArchitecture(const Project& project, const std::vector<ModeAnalysis>& analyses,
-                                const PortGraph& graph, const std::vector<PortModeRouting>& routings) {
+namespace {
+
+Architecture reduce(const Project& project, const std::vector<ModeAnalysis>* analyses, const PortGraph& graph,
+                    const std::vector<PortModeRouting>* routings) {
   const int n = graph.components();
   const int nodes = 3 * n;
   EdgeList g;
@@ -135,11 +137,12 @@ Architecture reduceArchitecture(const Project& project, const std::vector<ModeAn
     arch.lines.push_back(line);
   }
 
-  for (const auto& analysis : analyses) {
+  if (!analyses || !routings) return arch;
+  for (const auto& analysis : *analyses) {
     ModeRouting mode;
     mode.mode = project.modes[analysis.modeIndex].number;
     const PortModeRouting* routing = nullptr;
-    for (const auto& r : routings)
+    for (const auto& r : *routings)
       if (r.modeIndex == analysis.modeIndex) routing = &r;
     for (std::size_t gi = 0; gi < analysis.groups.size(); ++gi) {
       GroupRouting group;
@@ -181,6 +184,17 @@ Architecture reduceArchitecture(const Project& project, const std::vector<ModeAn
   k.inlineValvesAfterMerge = k.valves;
   k.multiwayFactor = k.factor;
   return arch;
+}
+
+}  // namespace
+
+Architecture reduceArchitecture(const Project& project, const std::vector<ModeAnalysis>& analyses,
+                                const PortGraph& graph, const std::vector<PortModeRouting>& routings) {
+  return reduce(project, &analyses, graph, &routings);
+}
+
+Architecture reduceGraphOnly(const Project& project, const PortGraph& graph) {
+  return reduce(project, nullptr, graph, nullptr);
 }
 
 }  // namespace tmsarch

@@ -24,6 +24,10 @@ namespace tmsarch {
 Architecture reduceArchitecture(const Project& project, const std::vector<ModeAnalysis>& analyses,
                                 const PortGraph& graph, const std::vector<PortModeRouting>& routings);
 
+// Only the reduced nodes and lines (no modes, no complexity): enough for the
+// canonical form, and cheaper when most results turn out to be repeats.
+Architecture reduceGraphOnly(const Project& project, const PortGraph& graph);
+
 // T-junctions and crosses of a junction of degree d (SPEC 5.2).
 int tPiecesOfDegree(int degree);
 int crossPiecesOfDegree(int degree);

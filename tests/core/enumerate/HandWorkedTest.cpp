@@ -88,6 +88,16 @@ TEST(HandWorked, ModesFiveAndTwelveGiveCubeAndMoebiusLadder) {
   o.sequences = 60;
   auto sampled = enumerateArchitectures(p, o);
   EXPECT_EQ(sampled.architectures.size(), 2u);  // each draw is a fair coin per pairing
+  // Step curve: unique 1 from the first sequence, 2 from the first Moebius
+  // ladder (k > 1) on, held to the last sequence.
+  ASSERT_EQ(sampled.discovery.size(), 4u);
+  EXPECT_EQ(sampled.discovery[0].explored, 1);
+  EXPECT_EQ(sampled.discovery[0].unique, 1);
+  EXPECT_EQ(sampled.discovery[1].unique, 1);
+  EXPECT_EQ(sampled.discovery[2].unique, 2);
+  EXPECT_EQ(sampled.discovery[2].explored, sampled.discovery[1].explored + 1);
+  EXPECT_EQ(sampled.discovery[3].explored, 60);
+  EXPECT_EQ(sampled.discovery[3].unique, 2);
 }
 
 // Mode 1 alone: LCC->CAB then LCC->BAT (group {LCC, CAB, BAT}, hub LCC), and
