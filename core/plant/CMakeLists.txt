@@ -5,5 +5,6 @@ add_library(tmsarch_plant STATIC
   NumberedLabel.h
   ArchitectureDot.h ArchitectureDot.cpp
   ArchitectureLayout.h ArchitectureLayout.cpp
+  ArchitectureGraphml.h ArchitectureGraphml.cpp
 )
 target_link_libraries(tmsarch_plant PUBLIC tmsarch_valves PRIVATE PkgConfig::GVC tmsarch_warnings)

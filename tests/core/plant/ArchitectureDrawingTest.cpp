@@ -9,6 +9,7 @@
 #include "../valves/HandArchitectures.h"
 #include "model/ArchitectureFile.h"
 #include "plant/ArchitectureDot.h"
+#include "plant/ArchitectureGraphml.h"
 #include "plant/ArchitectureLayout.h"
 #include "plant/GraphvizLock.h"
 
@@ -85,6 +86,27 @@ TEST(ArchitectureSvg, IsWellFormedAndNamesEveryNode) {
     EXPECT_NE(svg.find("<title>" + nodeId(p, a, static_cast<int>(n)) + "</title>"), std::string::npos) << n;
   for (std::size_t l = 0; l < a.lines.size(); ++l)
     EXPECT_NE(svg.find("id=\"L" + std::to_string(l) + "\""), std::string::npos) << l;
+}
+
+TEST(ArchitectureGraphml, IsWellFormedWithEveryNodeLineAndSchedule) {
+  const Project p = testing::modes1And3Project();
+  const Architecture a = testing::handArchitectureWithValves(p);
+  const std::string xml = architectureToGraphml(p, a);
+  EXPECT_TRUE(tagsBalance(xml));
+  for (std::size_t n = 0; n < a.nodes.size(); ++n)
+    EXPECT_NE(xml.find("<node id=\"" + nodeId(p, a, static_cast<int>(n)) + "\">"), std::string::npos) << n;
+  std::size_t edges = 0;
+  for (std::size_t pos = 0; (pos = xml.find("<edge ", pos)) != std::string::npos; ++pos) ++edges;
+  EXPECT_EQ(edges, a.lines.size());
+  // Line 6 (JC - JB) carries a valve that mode 3 closes; line 8 one that mode 1 closes.
+  EXPECT_NE(xml.find("<edge id=\"L6\" source=\"J3\" target=\"J2\"><data key=\"valve\">true</data>"
+                     "<data key=\"length_m\">1</data><data key=\"closed_in\">3</data>"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<edge id=\"L8\" source=\"J3\" target=\"J5\"><data key=\"valve\">true</data>"
+                     "<data key=\"length_m\">1</data><data key=\"closed_in\">1</data>"),
+            std::string::npos)
+      << xml;
 }
 
 TEST(ArchitectureLayout, EveryNodeAndEdgeIsPlacedAndEdgesMeetTheirNodes) {
