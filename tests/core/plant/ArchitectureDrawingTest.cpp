@@ -5,6 +5,7 @@
 #include <cmath>
 #include <regex>
 #include <set>
+#include <thread>
 
 #include "../valves/HandArchitectures.h"
 #include "model/ArchitectureFile.h"
@@ -147,6 +148,29 @@ TEST(ArchitectureLayout, EveryNodeAndEdgeIsPlacedAndEdgesMeetTheirNodes) {
     EXPECT_EQ(layout.nodes[2].label, "CAB");
     EXPECT_EQ(layout.nodes[0].group, 1);
   }
+}
+
+TEST(ArchitectureLayout, ConcurrentCallersGetIdenticalLayouts) {
+  // Graphviz is not thread-safe; the global mutex must make parallel callers
+  // (the UI and a running study) safe and deterministic.
+  const Project p = testing::modes1And3Project();
+  const Architecture a = testing::handArchitectureWithValves(p);
+  const ArchitectureLayout reference = layoutArchitecture(p, a);
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 5; ++k) {
+        const ArchitectureLayout layout = layoutArchitecture(p, a);
+        for (std::size_t n = 0; n < layout.nodes.size(); ++n)
+          if (layout.nodes[n].centre.x != reference.nodes[n].centre.x ||
+              layout.nodes[n].centre.y != reference.nodes[n].centre.y)
+            ++mismatches[t];
+        if (architectureToSvg(p, a).find("</svg>") == std::string::npos) ++mismatches[t];
+      }
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(mismatches, (std::vector<int>(4, 0)));
 }
 
 }  // namespace
