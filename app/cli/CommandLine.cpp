@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include <charconv>
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 
@@ -33,8 +34,22 @@ const CommandLine::Spec* CommandLine::find(const std::string& name) const {
 }
 
 bool CommandLine::parse(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, int* exitCode) {
+  bool optionsEnded = false;  // after "--" everything is positional (a file named "-x")
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i];
+    if (!optionsEnded && arg == "--") {
+      optionsEnded = true;
+      continue;
+    }
+    if (optionsEnded) {
+      if (positionalName_.empty()) {
+        err << "tmsarch-cli " << command_ << ": unexpected argument \"" << arg << "\"\n";
+        *exitCode = 2;
+        return false;
+      }
+      positional_.push_back(arg);
+      continue;
+    }
     if (arg == "--help" || arg == "-h") {
       printHelp(out);
       *exitCode = 0;
@@ -52,6 +67,11 @@ bool CommandLine::parse(const std::vector<std::string>& args, std::ostream& out,
       if (!spec) {
         err << "tmsarch-cli " << command_ << ": unknown option " << arg << " (see tmsarch-cli " << command_
             << " --help)\n";
+        *exitCode = 2;
+        return false;
+      }
+      if (values_.count(arg)) {
+        err << "tmsarch-cli " << command_ << ": " << arg << " given twice\n";
         *exitCode = 2;
         return false;
       }
@@ -111,12 +131,10 @@ std::optional<long long> CommandLine::integer(const std::string& name, long long
 std::optional<double> CommandLine::number(const std::string& name, double min, double max, std::ostream& err) const {
   auto v = value(name);
   if (!v) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    double x = std::stod(*v, &used);
-    if (used == v->size() && x >= min && x <= max) return x;
-  } catch (const std::exception&) {
-  }
+  // from_chars: no locale, no leading blanks, no "nan"/"inf" slipping past the range check.
+  double x = 0;
+  auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), x);
+  if (ec == std::errc() && ptr == v->data() + v->size() && std::isfinite(x) && x >= min && x <= max) return x;
   err << "tmsarch-cli " << command_ << ": " << name << " expects a number from " << min << " to " << max << ", got \""
       << *v << "\"\n";
   return std::nullopt;
@@ -129,6 +147,11 @@ void CommandLine::printHelp(std::ostream& out) const {
     std::string left = s.name + (s.valueName.empty() ? "" : " " + s.valueName);
     out << "  " << std::left << std::setw(24) << left << s.help << "\n";
   }
+  if (!epilog_.empty()) out << "\n" << epilog_ << "\n";
+}
+
+void CommandLine::epilog(const std::string& text) {
+  epilog_ = text;
 }
 
 std::optional<Project> loadProjectOrDefault(const std::string& path, std::ostream& err) {
@@ -137,6 +160,7 @@ std::optional<Project> loadProjectOrDefault(const std::string& path, std::ostrea
     return loadProject(path);
   } catch (const InputError& e) {
     for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+    if (e.diagnostics().size() > 1) err << e.diagnostics().size() << " problems\n";
     return std::nullopt;
   }
 }

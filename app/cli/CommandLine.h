@@ -20,9 +20,12 @@ class CommandLine {
   void flag(const std::string& name, const std::string& help);
   void option(const std::string& name, const std::string& valueName, const std::string& help);
   void positionals(const std::string& name, const std::string& help);  // zero or more
+  void epilog(const std::string& text);                                // printed after the options (examples)
 
   // Returns false when the command should stop: `--help` was printed (exit
-  // code 0 in *exitCode) or the arguments were bad (message on err, 2).
+  // code 0 in *exitCode) or the arguments were bad (message on err, 2): an
+  // unknown option, a missing value, an option given twice. "--" ends the
+  // options.
   bool parse(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, int* exitCode);
 
   bool has(const std::string& name) const;
@@ -45,7 +48,7 @@ class CommandLine {
 
   std::string command_, usage_, description_;
   std::vector<Spec> specs_;
-  std::string positionalName_, positionalHelp_;
+  std::string positionalName_, positionalHelp_, epilog_;
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
 };

@@ -7,20 +7,26 @@ namespace tmsarch::cli {
 
 int validateCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CommandLine cl("validate", "[PROJECT]",
-                 "Checks a project file (the embedded default project when PROJECT is omitted). Exit 0 when it is "
-                 "valid, 2 with every problem, located, on stderr.");
+                 "Checks a project file (the embedded default project when PROJECT is omitted): its JSON, every "
+                 "value's type and physical range, component references, modes (empty, contradictory, without a "
+                 "driving pump), scenarios and study settings.\n"
+                 "Exit 0 when it is valid; 2 with every problem on stderr, each located by file and JSON pointer "
+                 "(or line and column) with its fix.");
   cl.positionals("PROJECT", "project file (JSON)");
+  cl.flag("--quiet", "print nothing when the project is valid");
+  cl.epilog("example:\n  tmsarch-cli validate my-truck.json");
   int code = 0;
   if (!cl.parse(args, out, err, &code)) return code;
   if (cl.positional().size() > 1) {
-    err << "tmsarch-cli validate: give one project file\n";
+    err << "tmsarch-cli validate: give one project file (see tmsarch-cli validate --help)\n";
     return kExitBadInput;
   }
   const std::string path = cl.positional().empty() ? "" : cl.positional()[0];
   auto project = loadProjectOrDefault(path, err);
   if (!project) return kExitBadInput;
-  out << (path.empty() ? "<default project>" : path) << ": valid (" << project->components.size() << " components, "
-      << project->modes.size() << " modes, " << project->scenarios.size() << " scenarios)\n";
+  if (!cl.has("--quiet"))
+    out << (path.empty() ? "<default project>" : path) << ": valid (" << project->components.size() << " components, "
+        << project->modes.size() << " modes, " << project->scenarios.size() << " scenarios)\n";
   return kExitOk;
 }
 

@@ -32,10 +32,10 @@ bool isCoolAction(ThermalAction a) {
 }
 
 std::string bandText(const Band& b) {
-  if (std::isfinite(b.lo) && std::isfinite(b.hi)) return num(b.lo) + " to " + num(b.hi);
-  if (std::isfinite(b.lo)) return "above " + num(b.lo);
-  if (std::isfinite(b.hi)) return "below " + num(b.hi);
-  return "any";
+  if (std::isfinite(b.lo) && std::isfinite(b.hi)) return num(b.lo) + " to " + num(b.hi) + " degC";
+  if (std::isfinite(b.lo)) return "above " + num(b.lo) + " degC";
+  if (std::isfinite(b.hi)) return "below " + num(b.hi) + " degC";
+  return "any temperature";
 }
 
 // Two bands share more than a boundary point (or are the same band).
@@ -389,8 +389,7 @@ void ProjectValidator::checkModePairs() {
              "modes " + na + " and " + nb + " contradict each other: both apply at ambient " +
                  bandText(intersection(ka.ambient_C, kb.ambient_C)) + ", battery " +
                  bandText(intersection(ka.battery_C, kb.battery_C)) + ", drivetrain " +
-                 bandText(intersection(ka.drivetrain_C, kb.drivetrain_C)) +
-                 " degC but ask for different heat transfers",
+                 bandText(intersection(ka.drivetrain_C, kb.drivetrain_C)) + " but ask for different heat transfers",
              "narrow the temperature bands of one of them so that mode selection can tell them apart");
     }
   }

@@ -62,7 +62,9 @@ TEST(ProjectFile, DefaultProjectRoundTripIsByteIdentical) {
 
 TEST(ProjectFile, ModifiedProjectRoundTripsToAnEqualProject) {
   Project p = defaultProject();
-  p.name = "winter pickup, \"quoted\" & \xC2\xB0" "C";
+  p.name =
+      "winter pickup, \"quoted\" & \xC2\xB0"
+      "C";
   p.study.seed = std::numeric_limits<std::uint64_t>::max();  // above INT64_MAX: must still read back
   p.study.policy = BranchPolicy::All;
   p.study.exhaustive = true;

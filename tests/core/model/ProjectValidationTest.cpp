@@ -118,8 +118,8 @@ TEST(ProjectValidation, OverlappingBandsContradict) {
   auto ds = problemsAfter([](ojson& d) { d["modes"][4]["conditions"]["battery_C"]["max"] = 30.0; });
   ASSERT_EQ(ds.size(), 1u) << testing::describe(ds);
   EXPECT_TRUE(hasProblem(ds, "/modes/4/conditions",
-                         "modes 4 and 5 contradict each other: both apply at ambient below 20, battery 25 to 30, "
-                         "drivetrain below 25 degC"));
+                         "modes 4 and 5 contradict each other: both apply at ambient below 20 degC, battery 25 to 30 "
+                         "degC, drivetrain below 25 degC but ask"));
 }
 
 TEST(ProjectValidation, BandsThatOnlyTouchDoNotContradict) {

@@ -1,0 +1,147 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "CliTestSupport.h"
+
+namespace tmsarch::cli {
+namespace {
+
+using testing::hasLine;
+using testing::projectPath;
+using testing::runCliCapture;
+
+TEST(ValidateCommand, DefaultProjectIsValid) {
+  auto r = runCliCapture({"validate"});
+  EXPECT_EQ(r.exitCode, kExitOk) << r.err;
+  EXPECT_EQ(r.out, "<default project>: valid (7 components, 13 modes, 13 scenarios)\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(ValidateCommand, ValidFile) {
+  const std::string path = projectPath("valid-small.json");
+  auto r = runCliCapture({"validate", path});
+  EXPECT_EQ(r.exitCode, kExitOk) << r.err;
+  EXPECT_EQ(r.out, path + ": valid (5 components, 2 modes, 2 scenarios)\n");
+  r = runCliCapture({"validate", "--quiet", path});
+  EXPECT_EQ(r.exitCode, kExitOk);
+  EXPECT_EQ(r.out, "");
+}
+
+struct Malformed {
+  const char* file;
+  const char* where;  // JSON pointer, or the start of "line N, column M"
+  const char* words;
+};
+
+// One problem class per file (SPEC 11); each must exit 2 with the located
+// message on stderr and nothing on stdout.
+const Malformed kMalformed[] = {
+    {"invalid-json-trailing-comma.json", "line 11, column 3", "invalid JSON: syntax error"},
+    {"nan-parameter.json", "line 9, column ", "invalid literal"},
+    {"huge-number.json", "line 29, column ", "number overflow parsing '6e999'"},
+    {"not-utf8.json", "line 8, column 36", "ill-formed UTF-8 byte; last read: '\"cabin 20\\xB0'"},
+    {"empty.json", "line 1, column 1", "the project file is empty"},
+    {"duplicate-json-key.json", "/modes/0/conditions/cabin", "key \"cabin\" appears twice"},
+    {"deep-nesting.json", "/name", "\"name\" must be a string, not array"},
+    {"wrong-format.json", "/format", "not a tmsarch project (format \"tmsarch-architecture/1\")"},
+    {"schema-version.json", "/schema_version", "schema version 7 is not supported"},
+    {"unknown-key.json", "/modes/1/edgse", "unknown key \"edgse\" (fix: did you mean \"edges\"?)"},
+    {"wrong-type.json", "/modes/1/number", "\"number\" must be a whole number, not string"},
+    {"unknown-component.json", "/modes/0/edges/1/from", "unknown component \"RAD3\""},
+    {"self-loop.json", "/modes/0/edges/0", "self-loop: heat transfer from CAB to itself"},
+    {"duplicate-edge-reverse.json", "/modes/1/edges/3", "CHL -> CAB is the reverse of edge 1 (CAB -> CHL)"},
+    {"group-without-pump.json", "/modes/0/edges", "mode 1: group {BAT, RAD1} has no pumped component"},
+    {"group-without-common-pump.json", "/modes/0/edges",
+     "group {CAB, CHL, LCC, RAD1} has no pumped component that is an end of every one of its heat transfers"},
+    {"contradictory-modes.json", "/modes/1/conditions", "modes 1 and 2 contradict each other"},
+    {"empty-mode.json", "/modes/0/edges", "mode 1 has no heat transfers"},
+    {"empty-band.json", "/modes/1/conditions/battery_C", "the battery_C band is empty (min 40 is above max 30)"},
+    {"negative-parameter.json", "/components/3/params/capacity_kWh", "\"capacity_kWh\" = -80 is negative"},
+    {"out-of-range-scenario.json", "/scenarios/1/ambient_C", "\"ambient_C\" = 85 is out of range"},
+    {"duplicate-ids.json", "/components/4/id", "duplicate component id \"CAB\" (also /components/2)"},
+    {"undefined-scenario-mode.json", "/scenarios/0/mode", "holds mode 3, which the project does not define"},
+    {"pump-priority.json", "/pump_priority/1", "component \"CAB\" has no pump"},
+};
+
+class ValidateMalformed : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(ValidateMalformed, ExitsTwoWithTheLocatedMessage) {
+  const Malformed& m = GetParam();
+  const std::string path = projectPath(m.file);
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  auto r = runCliCapture({"validate", path});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(hasLine(r.err, "error: " + path + ":" + m.where, m.words));
+  EXPECT_NE(r.err.find("(fix: "), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(ProjectFiles, ValidateMalformed, ::testing::ValuesIn(kMalformed),
+                         [](const ::testing::TestParamInfo<Malformed>& param) {
+                           std::string name = param.param.file;
+                           name = name.substr(0, name.find('.'));
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(ValidateCommand, SeveralProblemsAreAllReported) {
+  const std::string path = projectPath("several-problems.json");
+  auto r = runCliCapture({"validate", path});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  const std::string e = "error: " + path + ":";
+  EXPECT_TRUE(hasLine(r.err, e + "/colour", "unknown key \"colour\""));
+  EXPECT_TRUE(hasLine(r.err, e + "/components/3/params/r25_mOhm", "\"r25_mOhm\" = -1 is negative"));
+  EXPECT_TRUE(hasLine(r.err, e + "/modes/0/edges/1", "self-loop: heat transfer from RAD1 to itself"));
+  EXPECT_TRUE(hasLine(r.err, e + "/scenarios/0/mode", "holds mode 9"));
+  EXPECT_TRUE(hasLine(r.err, "4 problems", ""));
+}
+
+TEST(ValidateCommand, EveryFileInTheFolderButTheValidOneIsRefused) {
+  // New malformed files are checked without editing the table above: they
+  // must at least be refused with a located message.
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TMSARCH_TEST_DATA_DIR) + "/projects")) {
+    const std::string path = entry.path().string();
+    auto r = runCliCapture({"validate", path});
+    if (entry.path().filename() == "valid-small.json") {
+      EXPECT_EQ(r.exitCode, kExitOk) << r.err;
+      continue;
+    }
+    EXPECT_EQ(r.exitCode, kExitBadInput) << path;
+    EXPECT_TRUE(hasLine(r.err, "error: " + path + ":", "(fix: ")) << path;
+  }
+}
+
+TEST(ValidateCommand, UnreadableInputs) {
+  auto r = runCliCapture({"validate", projectPath("no-such-file.json")});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "error: " + projectPath("no-such-file.json") + ": the project file does not exist", ""));
+  r = runCliCapture({"validate", std::string(TMSARCH_TEST_DATA_DIR)});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "error: ", "is a folder, not a project file"));
+}
+
+TEST(ValidateCommand, BadCommandLines) {
+  auto r = runCliCapture({"validate", "a.json", "b.json"});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "tmsarch-cli validate: give one project file", ""));
+  r = runCliCapture({"validate", "--strict"});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "tmsarch-cli validate: unknown option --strict", ""));
+  r = runCliCapture({"validate", "--quiet", "--quiet"});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "tmsarch-cli validate: --quiet given twice", ""));
+  r = runCliCapture({"validate", "--quiet=yes"});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "tmsarch-cli validate: --quiet takes no value", ""));
+}
+
+TEST(ValidateCommand, DoubleDashEndsOptions) {
+  auto r = runCliCapture({"validate", "--", "--quiet"});
+  EXPECT_EQ(r.exitCode, kExitBadInput);
+  EXPECT_TRUE(hasLine(r.err, "error: --quiet: the project file does not exist", ""));
+}
+
+}  // namespace
+}  // namespace tmsarch::cli
