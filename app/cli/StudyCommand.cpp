@@ -68,7 +68,9 @@ std::string utcNow() {
 }  // namespace
 
 int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  CommandLine cl("study", "--out DIR [--project P] [--cycle FILE] [--sequences N] [--seed S] [--threads T]",
+  CommandLine cl("study",
+                 "--out DIR [--project P] [--cycle FILE] [--sequences N] [--seed S] [--threads T] "
+                 "[--timeseries LEVEL] [--no-pdf]",
                  "Runs the whole study: enumerate, place valves, verify, simulate every verified architecture in "
                  "every scenario, performance objective (Eq. 9) and Pareto front. Writes DIR/architectures/*.json, "
                  "DIR/results.json, DIR/results.csv, DIR/timeseries/, DIR/report.html and DIR/report.pdf. Exit 0 "
@@ -80,6 +82,9 @@ int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   cl.option("--seed", "S", "seed of the sampled sequences");
   cl.option("--threads", "T", "worker threads (default: the project's setting, else every core)");
   cl.option("--out", "DIR", "output directory (created when missing)");
+  cl.option("--timeseries", "LEVEL",
+            "summary (default: vehicle-level columns and component temperatures), full (every element and flow) "
+            "or none");
   cl.flag("--no-pdf", "write the HTML report only");
   int code = 0;
   if (!cl.parse(args, out, err, &code)) return code;
@@ -115,6 +120,18 @@ int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     auto t = cl.integer("--threads", 1, 1024, err);
     if (!t) return kExitBadInput;
     options.threads = static_cast<int>(*t);
+  }
+  if (auto detail = cl.value("--timeseries")) {
+    if (*detail == "summary") {
+      options.timeSeries = TimeSeriesDetail::Summary;
+    } else if (*detail == "full") {
+      options.timeSeries = TimeSeriesDetail::Full;
+    } else if (*detail == "none") {
+      options.timeSeries = TimeSeriesDetail::None;
+    } else {
+      err << "tmsarch-cli study: --timeseries takes summary, full or none, not \"" << *detail << "\"\n";
+      return kExitBadInput;
+    }
   }
   const std::string dir = *cl.value("--out");
   const bool pdf = !cl.has("--no-pdf");

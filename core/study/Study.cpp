@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "model/Diagnostic.h"
@@ -162,6 +163,36 @@ void prepareArchitecture(const StudyStages& stages, const Project& project, Arch
   result.verified = true;
 }
 
+// Keeps the columns the detail level asks for; the plant names the
+// elements whose columns a summary drops.
+void trimSeries(TimeSeries& series, const PlantNetwork& plant, TimeSeriesDetail detail) {
+  if (detail == TimeSeriesDetail::Full) return;
+  if (detail == TimeSeriesDetail::None) {
+    series = {};
+    return;
+  }
+  std::set<std::string> dropped;
+  for (const PlantElement& e : plant.elements)
+    if (e.kind != ElementKind::Component) dropped.insert("T_" + e.label + "_C");
+  std::vector<std::size_t> keep;
+  for (std::size_t c = 0; c < series.columns.size(); ++c) {
+    const std::string& name = series.columns[c];
+    if (name.rfind("q_", 0) == 0 || dropped.count(name)) continue;
+    keep.push_back(c);
+  }
+  if (keep.size() == series.columns.size()) return;
+  TimeSeries trimmed;
+  for (std::size_t c : keep) trimmed.columns.push_back(series.columns[c]);
+  trimmed.rows.reserve(series.rows.size());
+  for (const auto& row : series.rows) {
+    std::vector<double> values;
+    values.reserve(keep.size());
+    for (std::size_t c : keep) values.push_back(c < row.size() ? row[c] : 0.0);
+    trimmed.rows.push_back(std::move(values));
+  }
+  series = std::move(trimmed);
+}
+
 void computeObjectiveAndFront(const Project& project, StudyResult& study) {
   study.objective = ObjectiveDefinition{};
   study.objective.scenarios = objectiveScenarios(project);
@@ -267,6 +298,7 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
           }
           result.scenario = scenario.name;
           result.kind = scenario.kind;
+          trimSeries(result.series, *plants[task.arch], options.timeSeries);
         }
         r.scenarios[task.scenario] = std::move(result);
         reporter.progress("simulate", ++simulated, taskCount, r.arch.id + " " + scenario.name);

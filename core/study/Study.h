@@ -16,6 +16,17 @@
 
 namespace tmsarch {
 
+// How much of each run's 1 Hz time series the study keeps (in memory and in
+// DIR/timeseries). A default study has ~150 architectures x 13 scenarios,
+// and the full series (every line, valve and pump temperature and flow) is
+// over 1 GB of CSV, so the default keeps the vehicle-level columns and the
+// component temperatures.
+enum class TimeSeriesDetail {
+  Summary,  // drop the per-line/valve/pump temperatures and every flow column
+  Full,     // everything the simulator records
+  None,     // no series (metrics only)
+};
+
 // What a caller may change about a study without editing the project.
 struct StudyOptions {
   int threads = 0;                       // 0 = Project::study.threads, then all hardware threads
@@ -23,6 +34,7 @@ struct StudyOptions {
   std::optional<int> sequences;          // overrides Project::study.sequences
   std::optional<std::uint64_t> seed;     // overrides Project::study.seed
   std::string projectDir;                // relative cycle paths are resolved against it
+  TimeSeriesDetail timeSeries = TimeSeriesDetail::Summary;
 };
 
 // One architecture through the whole pipeline.

@@ -68,7 +68,17 @@ inline StudyStages fakeStages(const FakeStageConfig& config) {
     if (config.unverified.count(a.id)) r.issues.push_back({3, "CAB (idle) lies on a loop with group {LCC,BAT}"});
     return r;
   };
-  s.buildPlant = [](const Project&, const Architecture&) { return PlantNetwork{}; };
+  s.buildPlant = [](const Project&, const Architecture&) {
+    PlantNetwork plant;
+    PlantElement line;
+    line.kind = ElementKind::Line;
+    line.label = "L0";
+    PlantElement cabin;
+    cabin.kind = ElementKind::Component;
+    cabin.label = "CAB";
+    plant.elements = {line, cabin};
+    return plant;
+  };
   s.simulate = [config](const Project& p, const Architecture& a, const PlantNetwork&, const Scenario& sc,
                         const DriveCycle&, const CancelFlag* cancel) {
     if (config.simulations) ++*config.simulations;
@@ -93,8 +103,8 @@ inline StudyStages fakeStages(const FakeStageConfig& config) {
     r.batteryRise_K = 0.5 * k;
     if (k % 2 == 1) r.tHeat_s = 100.0 * k;  // even architectures never reach comfort
     r.modesVisited = {sc.kind == Scenario::Kind::Fixed ? sc.mode : 1};
-    r.series.columns = {"time_s", "T_cabin_C"};
-    r.series.rows = {{0, sc.cabin0_C}, {1, sc.cabin0_C + 0.1 * k}};
+    r.series.columns = {"time_s", "T_cabin_C", "T_L0_C", "T_CAB_C", "q_CAB_Lpm"};
+    r.series.rows = {{0, sc.cabin0_C, 1, 2, 3}, {1, sc.cabin0_C + 0.1 * k, 4, 5, 6}};
     return r;
   };
   s.loadCycle = [](const std::string& path) {

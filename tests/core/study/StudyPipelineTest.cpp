@@ -163,6 +163,24 @@ TEST(StudyPipeline, ReportsProgressPerStageAndEachArchitectureOnce) {
   for (const auto& [id, n] : done) EXPECT_EQ(n, 1) << id;
 }
 
+TEST(StudyPipeline, TimeSeriesDetailKeepsTheColumnsAsked) {
+  StudyOptions options;
+  options.timeSeries = TimeSeriesDetail::Summary;
+  StudyResult summary = runStudyWith(fakeStages({}), project(), options, {}, nullptr);
+  const TimeSeries& s = summary.architectures[0].scenarios[0].series;
+  // The line temperature and every flow go; vehicle and component columns stay.
+  EXPECT_EQ(s.columns, std::vector<std::string>({"time_s", "T_cabin_C", "T_CAB_C"}));
+  ASSERT_EQ(s.rows.size(), 2u);
+  EXPECT_EQ(s.rows[1][2], 5);
+  options.timeSeries = TimeSeriesDetail::Full;
+  StudyResult full = runStudyWith(fakeStages({}), project(), options, {}, nullptr);
+  EXPECT_EQ(full.architectures[0].scenarios[0].series.columns.size(), 5u);
+  options.timeSeries = TimeSeriesDetail::None;
+  StudyResult none = runStudyWith(fakeStages({}), project(), options, {}, nullptr);
+  EXPECT_TRUE(none.architectures[0].scenarios[0].series.columns.empty());
+  EXPECT_TRUE(none.architectures[0].scenarios[0].ok);
+}
+
 TEST(StudyPipeline, CancelReturnsWithinHalfASecond) {
   FakeStageConfig config;
   config.architectures = 20;
