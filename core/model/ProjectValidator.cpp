@@ -67,7 +67,11 @@ bool looksLikeJunctionId(const std::string& id) {
 
 ProjectValidator::ProjectValidator(const Project& project, std::string file,
                                    const std::vector<Diagnostic>* readProblems)
-    : project_(project), file_(std::move(file)), readProblems_(readProblems) {}
+    : project_(project), file_(std::move(file)) {
+  if (readProblems)
+    for (const auto& d : *readProblems)
+      if (!d.where.empty() && d.where[0] == '/' && d.where != "/") readPointers_.insert(d.where);
+}
 
 std::vector<Diagnostic> ProjectValidator::run() {
   out_.clear();
@@ -82,12 +86,16 @@ std::vector<Diagnostic> ProjectValidator::run() {
 }
 
 bool ProjectValidator::trusted(const std::string& pointer) const {
-  if (!readProblems_) return true;
-  for (const auto& d : *readProblems_) {
-    const std::string& w = d.where;
-    if (w == pointer || startsWith(w, pointer)) return false;  // the reader found this or something inside
-    if (w != "/" && startsWith(pointer, w)) return false;      // the reader found its container broken
-  }
+  if (readPointers_.empty()) return true;
+  // The reader found this place, or something inside it...
+  if (readPointers_.count(pointer)) return false;
+  if (auto it = readPointers_.lower_bound(pointer + "/"); it != readPointers_.end() && startsWith(*it, pointer))
+    return false;
+  // ...or one of its containers broken ("/" stands for the whole file and
+  // only reports a missing or unknown key there).
+  for (std::size_t slash = pointer.rfind('/'); slash != std::string::npos && slash > 0;
+       slash = pointer.rfind('/', slash - 1))
+    if (readPointers_.count(pointer.substr(0, slash))) return false;
   return true;
 }
 
@@ -115,7 +123,24 @@ void ProjectValidator::checkComponents() {
   if (project_.components.empty())
     report("/components", "the project has no components",
            "add the coolant-side devices of the vehicle to /components");
-  for (std::size_t i = 0; i < project_.components.size(); ++i) checkComponent(i);
+  std::map<std::string, std::size_t> ids, names;
+  for (std::size_t i = 0; i < project_.components.size(); ++i) {
+    checkComponent(i);
+    const Component& c = project_.components[i];
+    const std::string ptr = "/components/" + std::to_string(i);
+    if (!c.id.empty())
+      if (auto [it, fresh] = ids.emplace(c.id, i); !fresh)
+        report(ptr + "/id",
+               "duplicate component id \"" + JsonReader::printable(c.id) + "\" (also /components/" +
+                   std::to_string(it->second) + ")",
+               "give every component a unique id");
+    if (!c.name.empty())
+      if (auto [it, fresh] = names.emplace(c.name, i); !fresh)
+        report(ptr + "/name",
+               "duplicate component name \"" + JsonReader::printable(c.name) + "\" (also /components/" +
+                   std::to_string(it->second) + ")",
+               "give every component a distinct name so that reports can tell them apart");
+  }
 }
 
 void ProjectValidator::checkComponent(std::size_t i) {
@@ -136,19 +161,6 @@ void ProjectValidator::checkComponent(std::size_t i) {
   } else if (looksLikeJunctionId(c.id)) {
     report(ptr + "/id", "component id \"" + c.id + "\" is reserved for junctions (J followed by digits)",
            "choose another id, for example \"" + c.id + "X\"");
-  }
-  for (std::size_t j = 0; j < i; ++j) {
-    const Component& other = project_.components[j];
-    if (!c.id.empty() && other.id == c.id)
-      report(
-          ptr + "/id",
-          "duplicate component id \"" + JsonReader::printable(c.id) + "\" (also /components/" + std::to_string(j) + ")",
-          "give every component a unique id");
-    if (!c.name.empty() && other.name == c.name)
-      report(ptr + "/name",
-             "duplicate component name \"" + JsonReader::printable(c.name) + "\" (also /components/" +
-                 std::to_string(j) + ")",
-             "give every component a distinct name so that reports can tell them apart");
   }
   for (const auto& [key, value] : c.params) {
     if (const auto* spec = findKindParameter(c.kind, key))
@@ -213,17 +225,18 @@ void ProjectValidator::checkModes() {
   if (project_.modes.empty())
     report("/modes", "the project has no operating modes", "add at least one mode with its heat transfers");
   const bool componentsTrusted = trusted("/components") && trusted("/pump_priority");
+  std::map<int, std::size_t> numbers;
   for (std::size_t m = 0; m < project_.modes.size(); ++m) {
     const Mode& mode = project_.modes[m];
     const std::string ptr = "/modes/" + std::to_string(m);
     if (mode.number < 1 || mode.number > kMaxModeNumber)
       report(ptr + "/number", "mode number " + std::to_string(mode.number) + " is out of range",
              "number modes from 1 to " + std::to_string(kMaxModeNumber));
-    for (std::size_t k = 0; k < m; ++k)
-      if (project_.modes[k].number == mode.number)
-        report(ptr + "/number",
-               "duplicate mode number " + std::to_string(mode.number) + " (also /modes/" + std::to_string(k) + ")",
-               "give every mode a unique number");
+    if (auto [it, fresh] = numbers.emplace(mode.number, m); !fresh)
+      report(
+          ptr + "/number",
+          "duplicate mode number " + std::to_string(mode.number) + " (also /modes/" + std::to_string(it->second) + ")",
+          "give every mode a unique number");
     checkModeEdges(m);
     checkConditions(m);
     if (edgesUsable(m) && componentsTrusted && trusted(ptr + "/edges")) {
@@ -243,6 +256,7 @@ void ProjectValidator::checkModeEdges(std::size_t m) {
     report(ptr + "/edges", "mode " + std::to_string(mode.number) + " has no heat transfers",
            "add at least one {\"from\": ..., \"to\": ...} or remove the mode");
   auto id = [&](int c) { return project_.components[c].id; };
+  std::map<std::pair<int, int>, std::size_t> seen;  // (from, to) -> first edge index
   for (std::size_t e = 0; e < mode.edges.size(); ++e) {
     const auto& h = mode.edges[e];
     const std::string ep = ptr + "/edges/" + std::to_string(e);
@@ -255,23 +269,18 @@ void ProjectValidator::checkModeEdges(std::size_t m) {
              "a heat transfer joins two different components; remove this edge");
       continue;
     }
-    for (std::size_t prev = 0; prev < e; ++prev) {
-      const auto& o = mode.edges[prev];
-      if (o.from == h.from && o.to == h.to) {
-        report(
-            ep,
-            "duplicate heat transfer " + id(h.from) + " -> " + id(h.to) + " (also edge " + std::to_string(prev) + ")",
-            "remove edge " + std::to_string(e));
-        break;
-      }
-      if (o.from == h.to && o.to == h.from) {
-        report(ep,
-               "heat transfer " + id(h.from) + " -> " + id(h.to) + " is the reverse of edge " + std::to_string(prev) +
-                   " (" + id(o.from) + " -> " + id(o.to) + ")",
-               "keep one direction: heat flows one way in a mode, and one loop would serve both");
-        break;
-      }
+    if (auto it = seen.find({h.from, h.to}); it != seen.end()) {
+      report(ep,
+             "duplicate heat transfer " + id(h.from) + " -> " + id(h.to) + " (also edge " + std::to_string(it->second) +
+                 ")",
+             "remove edge " + std::to_string(e));
+    } else if (auto rev = seen.find({h.to, h.from}); rev != seen.end()) {
+      report(ep,
+             "heat transfer " + id(h.from) + " -> " + id(h.to) + " is the reverse of edge " +
+                 std::to_string(rev->second) + " (" + id(h.to) + " -> " + id(h.from) + ")",
+             "keep one direction: heat flows one way in a mode, and one loop would serve both");
     }
+    seen.emplace(std::pair{h.from, h.to}, e);
   }
 }
 
@@ -322,6 +331,11 @@ void ProjectValidator::checkActionsAgainstEdges(std::size_t m) {
   const auto& k = mode.conditions;
   const std::string cp = "/modes/" + std::to_string(m) + "/conditions";
   if (!trusted(cp)) return;
+  std::vector<bool> givesHeat(project_.components.size()), receivesHeat(project_.components.size());
+  for (const auto& e : mode.edges) {  // edgesUsable: every end is a component
+    givesHeat[e.from] = true;
+    receivesHeat[e.to] = true;
+  }
   struct Subject {
     ComponentKind kind;
     ThermalAction action;
@@ -336,11 +350,7 @@ void ProjectValidator::checkActionsAgainstEdges(std::size_t m) {
     for (std::size_t c = 0; c < project_.components.size(); ++c) {
       if (project_.components[c].kind != s.kind) continue;
       anyOfKind = true;
-      bool gives = false, receives = false;
-      for (const auto& e : mode.edges) {
-        gives = gives || e.from == int(c);
-        receives = receives || e.to == int(c);
-      }
+      const bool gives = givesHeat[c], receives = receivesHeat[c];
       anyInvolved = anyInvolved || gives || receives;
       const std::string& id = project_.components[c].id;
       if (heat && gives && !receives)
@@ -391,6 +401,7 @@ void ProjectValidator::checkModePairs() {
                  bandText(intersection(ka.battery_C, kb.battery_C)) + ", drivetrain " +
                  bandText(intersection(ka.drivetrain_C, kb.drivetrain_C)) + " but ask for different heat transfers",
              "narrow the temperature bands of one of them so that mode selection can tell them apart");
+      break;  // one partner per mode: n copies of a mode give n - 1 problems, not n^2 / 2
     }
   }
 }
@@ -403,15 +414,16 @@ void ProjectValidator::checkScenarios() {
   bool modeNumbersTrusted = true;
   for (std::size_t k = 0; k < project_.modes.size(); ++k)
     modeNumbersTrusted = modeNumbersTrusted && trusted("/modes/" + std::to_string(k) + "/number");
+  std::map<std::string, std::size_t> names;
   for (std::size_t i = 0; i < project_.scenarios.size(); ++i) {
     const Scenario& s = project_.scenarios[i];
     const std::string ptr = "/scenarios/" + std::to_string(i);
     if (s.name.empty()) report(ptr + "/name", "scenario without a name", "name it, for example \"fixed-mode-3\"");
-    for (std::size_t j = 0; j < i; ++j)
-      if (!s.name.empty() && project_.scenarios[j].name == s.name)
+    if (!s.name.empty())
+      if (auto [it, fresh] = names.emplace(s.name, i); !fresh)
         report(ptr + "/name",
                "duplicate scenario name \"" + JsonReader::printable(s.name) + "\" (also /scenarios/" +
-                   std::to_string(j) + ")",
+                   std::to_string(it->second) + ")",
                "give every scenario a unique name");
     if (s.kind == Scenario::Kind::Fixed && modeNumbersTrusted && project_.modeIndex(s.mode) < 0) {
       std::string numbers;

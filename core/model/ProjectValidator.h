@@ -1,5 +1,6 @@
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ class ProjectValidator {
 
   const Project& project_;
   std::string file_;
-  const std::vector<Diagnostic>* readProblems_;
+  std::set<std::string> readPointers_;  // where the reader found problems
   std::vector<Diagnostic> out_;
 };
 

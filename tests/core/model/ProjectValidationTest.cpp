@@ -432,6 +432,24 @@ TEST(ProjectValidation, StudySettings) {
   EXPECT_TRUE(hasProblem(ds, "/study/policy", "unknown value \"best\""));
 }
 
+TEST(ProjectValidation, ManyModesStayLinearInProblems) {
+  // 3000 modes that all overlap: each is reported once against one partner.
+  Project p = defaultProject();
+  p.scenarios.clear();
+  const int lcc = p.componentIndex("LCC"), cab = p.componentIndex("CAB"), bat = p.componentIndex("BAT");
+  p.modes.assign(3000, Mode(p.modes[0]));
+  for (std::size_t m = 0; m < p.modes.size(); ++m) {
+    p.modes[m].number = int(m) + 1;
+    p.modes[m].edges = {{lcc, cab}, {lcc, bat}};
+    if (m % 2) p.modes[m].edges.pop_back();
+    p.modes[m].conditions.batteryAction = m % 2 ? ThermalAction::Neutral : ThermalAction::HeatActive;
+  }
+  auto ds = validateProject(p);
+  ASSERT_EQ(ds.size(), 2999u);
+  EXPECT_TRUE(hasProblem(ds, "/modes/1/conditions", "modes 1 and 2 contradict each other"));
+  EXPECT_TRUE(hasProblem(ds, "/modes/2", "mode 3 repeats mode 1"));
+}
+
 // ---- several at once ------------------------------------------------------------------
 
 TEST(ProjectValidation, SeveralProblemsAreReportedTogether) {
