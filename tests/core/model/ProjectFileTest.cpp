@@ -1,8 +1,10 @@
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -134,17 +136,34 @@ TEST_F(TempDir, DirectoryInsteadOfFile) {
   }
 }
 
+// Runs `body` as the unprivileged user "nobody" in a child process when the
+// tests run as root (root reads any file); returns the child's exit code.
+int asUnprivilegedUser(const std::function<int()>& body) {
+  if (::geteuid() != 0) return body();
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(77);
+    ::_exit(body());
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 99;
+}
+
 TEST_F(TempDir, FileWithoutReadPermission) {
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permissions do not stop reading";
   const fs::path f = dir_ / "locked.json";
   writeAll(f, std::string(defaultProjectText()));
   fs::permissions(f, fs::perms::none);
-  try {
-    loadProject(f.string());
-    FAIL() << "read a file without permission";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.diagnostics()[0].message, "no permission to read the project file");
-  }
+  int code = asUnprivilegedUser([&] {
+    try {
+      loadProject(f.string());
+      return 1;  // read a file without permission
+    } catch (const InputError& e) {
+      return e.diagnostics()[0].message == "no permission to read the project file" ? 0 : 2;
+    }
+  });
+  if (code == 77) GTEST_SKIP() << "cannot drop root privileges here";
+  EXPECT_EQ(code, 0) << "1: the file was read; 2: another message";
 }
 
 TEST(ProjectFile, EmptyText) {
