@@ -1,5 +1,6 @@
 #include "sim/ModeSelector.h"
 
+#include <cmath>
 #include <limits>
 
 namespace tmsarch {
@@ -50,9 +51,30 @@ int ModeSelector::initial(const SupervisorInputs& in) const {
 int ModeSelector::next(int current, double timeInMode_s, const SupervisorInputs& in) const {
   if (timeInMode_s < dwell_) return current;
   const Candidate* cur = find(current);
-  if (cur && violation(cur->conditions, in, hysteresis_) == 0.0) return current;
-  const int chosen = initial(in);
-  return chosen < 0 ? current : chosen;
+  if (!cur) return initial(in);
+  if (violation(cur->conditions, in, hysteresis_) == 0.0) return current;
+  // A quantity has crossed a threshold only once it is past it by the
+  // hysteresis: those still inside the current mode's widened band keep that
+  // slack when the candidates are tested (a Schmitt trigger per quantity).
+  const ModeConditions& c = cur->conditions;
+  const double slackAmbient = outside(c.ambient_C, in.ambient_C, hysteresis_) == 0.0 ? hysteresis_ : 0.0;
+  const double slackBattery = outside(c.battery_C, in.battery_C, hysteresis_) == 0.0 ? hysteresis_ : 0.0;
+  const double slackDrivetrain = outside(c.drivetrain_C, in.drivetrainMax_C, hysteresis_) == 0.0 ? hysteresis_ : 0.0;
+  int best = -1;
+  double bestViolation = std::numeric_limits<double>::infinity();
+  for (const auto& cand : candidates_) {
+    const ModeConditions& k = cand.conditions;
+    if (std::isinf(violation(k, in, 0.0))) continue;  // other vehicle state or cabin need
+    const double v = outside(k.ambient_C, in.ambient_C, slackAmbient) +
+                     outside(k.battery_C, in.battery_C, slackBattery) +
+                     outside(k.drivetrain_C, in.drivetrainMax_C, slackDrivetrain);
+    if (v == 0.0) return cand.id;
+    if (v < bestViolation) {
+      bestViolation = v;
+      best = cand.id;
+    }
+  }
+  return best < 0 ? current : best;
 }
 
 }  // namespace tmsarch

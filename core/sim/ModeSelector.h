@@ -16,8 +16,11 @@ struct SupervisorInputs {
 };
 
 // Supervisory mode selection from the modes' condition data, with
-// hysteresis (the current mode is kept while its bands widened by the
-// hysteresis still hold) and a minimum dwell time.
+// hysteresis and a minimum dwell time. The current mode is kept while its
+// bands widened by the hysteresis still hold. When it is left, a quantity
+// counts as having crossed a threshold only once it is past it by the
+// hysteresis: quantities still inside the current mode's widened band keep
+// that slack when the other modes are tested, in project order.
 class ModeSelector {
  public:
   struct Candidate {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 
 #include "enumerate/Enumerator.h"
 #include "model/ProjectFile.h"
@@ -20,7 +21,7 @@ class EnumeratedArchitecture : public ::testing::TestWithParam<int> {
     Project p = defaultProject();
     // The calibrated battery thermal mass (resources/calibration.md); a no-op
     // once the default project carries it.
-    p.components[p.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.75e6;
+    p.components[p.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.7e6;
     return p;
   }
 };
@@ -52,6 +53,40 @@ TEST_P(EnumeratedArchitecture, EveryDefaultScenarioRunsAndConservesEnergy) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sequences, EnumeratedArchitecture, ::testing::Values(0, 4, 8));
+
+}  // namespace
+}  // namespace tmsarch
+
+namespace tmsarch {
+namespace {
+
+// Every architecture of the default study (150 seeded sequences): the
+// dynamic winter test visits 1 -> 2 -> 6 and reaches comfort in 3-15
+// minutes, the fixed mode-1 heating COP is plausible.
+TEST(DefaultStudyArchitectures, DynamicWinterTestOnEveryOne) {
+  Project project = defaultProject();
+  project.components[project.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.7e6;
+  EnumerationResult found = enumerateArchitectures(project, enumerationOptions(project.study));
+  ASSERT_GT(found.architectures.size(), 3u);
+  const Scenario& dynamic = *project.findScenario("dynamic-winter");
+  const Scenario& mode1 = *project.findScenario("fixed-mode-1");
+  for (Architecture& arch : found.architectures) {
+    placeValves(project, arch);
+    const PlantNetwork plant = buildPlant(project, arch);
+    const ScenarioResult r = simulateScenario(project, arch, plant, dynamic, defaultDriveCycle());
+    ASSERT_TRUE(r.ok) << arch.id << ": " << r.error;
+    EXPECT_EQ(r.modesVisited, (std::vector<int>{1, 2, 6})) << arch.id;
+    ASSERT_TRUE(r.tHeat_s.has_value()) << arch.id;
+    EXPECT_GT(*r.tHeat_s, 180) << arch.id;
+    EXPECT_LT(*r.tHeat_s, 900) << arch.id;
+    EXPECT_LT(r.energyBalanceResidual, 1e-3) << arch.id;
+    const ScenarioResult f = simulateScenario(project, arch, plant, mode1, defaultDriveCycle());
+    ASSERT_TRUE(f.ok) << arch.id << ": " << f.error;
+    EXPECT_GT(f.meanCop, 1.5) << arch.id;
+    EXPECT_LT(f.meanCop, 3.5) << arch.id;
+  }
+  std::cout << found.architectures.size() << " architectures simulated\n";
+}
 
 }  // namespace
 }  // namespace tmsarch

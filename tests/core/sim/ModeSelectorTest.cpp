@@ -42,6 +42,17 @@ TEST_F(Supervisor, HysteresisKeepsTheModeUntilTwoKelvinPastItsBand) {
   EXPECT_EQ(selector->next(2, 100, at(17.1, 30)), 6);
 }
 
+TEST_F(Supervisor, AQuantityCrossesAThresholdOnlyPastTheHysteresis) {
+  // Leaving mode 1 because the drivetrain passed 25 + 2: the battery at 16
+  // has not passed 15 + 2, so it still counts as "below 15" -> mode 2, not 6.
+  EXPECT_EQ(selector->next(1, 100, at(16, 27.5)), 2);
+  // Once it has, mode 6.
+  EXPECT_EQ(selector->next(1, 100, at(17.5, 27.5)), 6);
+  // Leaving mode 2 because the battery passed 17: the drivetrain at 24 is
+  // still "above 25" -> mode 6.
+  EXPECT_EQ(selector->next(2, 100, at(17.5, 24)), 6);
+}
+
 TEST_F(Supervisor, MinimumDwellDelaysASwitch) {
   EXPECT_EQ(selector->next(1, 9.0, at(0, 40)), 1);
   EXPECT_EQ(selector->next(1, 10.0, at(0, 40)), 2);
