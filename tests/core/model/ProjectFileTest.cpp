@@ -166,6 +166,11 @@ TEST_F(TempDir, FileWithoutReadPermission) {
   EXPECT_EQ(code, 0) << "1: the file was read; 2: another message";
 }
 
+TEST(ProjectFile, ByteOrderMarkIsAccepted) {
+  // Editors on Windows often save UTF-8 with a BOM.
+  EXPECT_EQ(parseProject("\xEF\xBB\xBF" + std::string(defaultProjectText()), "bom.json"), defaultProject());
+}
+
 TEST(ProjectFile, EmptyText) {
   auto ds = problemsOfText("  \n");
   ASSERT_EQ(ds.size(), 1u);
