@@ -84,8 +84,13 @@ Component pumped(Component c) {
   return c;
 }
 
-TEST(ThermalModel, SteadyLoopMatchesEpsilonNtuOfBatteryAndRadiator) {
+class SteadyLoop : public ::testing::TestWithParam<int> {};
+
+// Lines split into n cells (transport delay) change the dynamics, not the
+// steady state.
+TEST_P(SteadyLoop, MatchesEpsilonNtuOfBatteryAndRadiator) {
   Loop loop;
+  loop.project.parameters.lines.cells = GetParam();
   Component bat{"BAT", "battery", ComponentKind::Battery, std::nullopt, {}};
   bat.params = {{"thermal_mass_J_per_K", 1e9}, {"r25_mOhm", 0.0}};
   Component rad{"RAD", "radiator", ComponentKind::Radiator, std::nullopt, {}};
@@ -95,6 +100,7 @@ TEST(ThermalModel, SteadyLoopMatchesEpsilonNtuOfBatteryAndRadiator) {
   loop.scenario.battery0_C = 40;
   loop.build(2);
   ThermalModel model(loop.project, loop.plant, loop.scenario, loop.standstill);
+  EXPECT_EQ(model.stateCount(), 3 + 2 * GetParam() + 1);  // BAT, P, RAD, 2 lines, battery mass
   const auto y = loop.run(model, 600);
   const int n = model.stateCount();
   const double tb = y[n - 1];  // the battery mass is the only device state
@@ -111,6 +117,8 @@ TEST(ThermalModel, SteadyLoopMatchesEpsilonNtuOfBatteryAndRadiator) {
   const double stored = model.storedEnergy_J(y.data()) - model.storedEnergy_J(model.initialState().data());
   EXPECT_NEAR(stored, y[n + ThermalModel::kNetBoundary], 1e-6 * y[n + ThermalModel::kMoved]);
 }
+
+INSTANTIATE_TEST_SUITE_P(LineCells, SteadyLoop, ::testing::Values(1, 4));
 
 TEST(ThermalModel, LumpedLoopWarmsUpAsAFirstOrderSystem) {
   Loop loop;
