@@ -82,7 +82,9 @@ class ScenarioRun {
     r.modesVisited.push_back(plant_.modes[current].mode);
 
     std::vector<double> abstol(total, project_.parameters.absolute_tolerance_K);
-    for (int i = n; i < total; ++i) abstol[i] = 1.0;  // joules
+    // The integrals only report (the energy balance holds for the discrete
+    // solution whatever their error): keep them from limiting the step.
+    for (int i = n; i < total; ++i) abstol[i] = 1e4;  // joules
     const CvodeIntegrator::Rhs rhs = [this, n](double t, const double* s, double* ds) { model_.rhs(t, s, ds, ds + n); };
     CvodeIntegrator integrator(total, rhs, project_.parameters.relative_tolerance, abstol);
     std::string error;
