@@ -3,6 +3,7 @@
 #include <csignal>
 #include <ctime>
 #include <filesystem>
+#include <future>
 #include <limits>
 #include <mutex>
 #include <ostream>
@@ -158,24 +159,29 @@ int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::o
 
   try {
     printer({"report", 0, 3, ""});
-    writeStudyFiles(*project, study, dir, study.threads);
-    printer({"report", 1, 3, "results"});
+    // The result files (mostly time series) and the reports are
+    // independent: write the files on other threads meanwhile.
+    auto files = std::async(std::launch::async, [&] { writeStudyFiles(*project, study, dir, study.threads); });
     StudyReportOptions reportOptions;
     reportOptions.drawArchitecture = reportArchitectureDrawing;
     reportOptions.generatedAt = "Generated " + utcNow() + " by tmsarch-cli study";
     ReportDocument doc = buildStudyReport(*project, study, reportOptions);
     const auto root = std::filesystem::path(dir);
+    std::error_code ec;
+    std::filesystem::create_directories(root, ec);
     writeFileAtomically((root / "report.html").string(), renderHtmlReport(doc));
-    printer({"report", 2, 3, "report.html"});
+    printer({"report", 1, 3, "report.html"});
     if (pdf) {
 #ifdef TMSARCH_HAVE_REPORT_PDF
       ensureGuiApplication();
       PdfReportInfo info = renderPdfReport(doc, (root / "report.pdf").string());
-      printer({"report", 3, 3, "report.pdf, " + std::to_string(info.pages) + " pages"});
+      printer({"report", 2, 3, "report.pdf, " + std::to_string(info.pages) + " pages"});
 #else
       err << "note: this build has no Qt; report.pdf was not written (use the HTML report)\n";
 #endif
     }
+    files.get();
+    printer({"report", 3, 3, "results and time series"});
   } catch (const InputError& e) {
     for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
     return kExitBadInput;

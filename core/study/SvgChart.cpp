@@ -200,15 +200,20 @@ std::string renderCategoryChart(const CategoryChart& chart) {
 
   const double slot = n ? f.width() / static_cast<double>(n) : f.width();
   const std::size_t m = chart.series.size();
+  // Labels at least 11 px apart: with many categories only every k-th is
+  // written (and ticked) so that they never overlap.
+  const std::size_t labelEvery = static_cast<std::size_t>(std::max(1.0, std::ceil(11.0 / slot)));
   for (std::size_t c = 0; c < n; ++c) {
     const double x0 = f.left + slot * static_cast<double>(c);
     const double cx = x0 + slot / 2;
-    if (rotate)
+    const bool labelled = c % labelEvery == 0;
+    if (labelled) out += line(cx, f.bottom, cx, f.bottom + 3, "#444444");
+    if (labelled && rotate)
       out += "<text x=\"" + fmt(cx + 3) + "\" y=\"" + fmt(f.bottom + 10) +
              "\" font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"end\" fill=\"#222222\" "
              "transform=\"rotate(-60 " +
              fmt(cx + 3) + " " + fmt(f.bottom + 10) + ")\">" + escapeXml(chart.categories[c]) + "</text>\n";
-    else
+    else if (labelled)
       out += text(cx, f.bottom + 16, chart.categories[c], "middle", 11);
     double stackPos = 0, stackNeg = 0;
     for (std::size_t s = 0; s < m; ++s) {

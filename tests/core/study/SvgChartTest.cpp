@@ -72,6 +72,25 @@ TEST(SvgChart, XYChartDrawsAStaircaseAndPointLabels) {
   EXPECT_EQ(count(svg.substr(pos, end - pos), ","), 3u);
 }
 
+TEST(SvgChart, ManyCategoriesLabelOnlyEveryKthSoLabelsNeverOverlap) {
+  CategoryChart chart;
+  CategorySeries series{"valves", {}, "#d62728"};
+  for (int i = 0; i < 148; ++i) {
+    std::string name = "c";
+    name += std::to_string(i);
+    chart.categories.push_back(name);
+    series.values.push_back(1.0);
+  }
+  chart.series = {series};
+  std::string svg = renderCategoryChart(chart);
+  // Plot width 900 - 70 - 20 - legend (30 + 6.5 * 6) = 741 px: 5.0 px per
+  // category, so every 3rd (11 px apart at least) is labelled: 50 labels.
+  EXPECT_EQ(count(svg, "rotate(-60"), 50u);
+  EXPECT_NE(svg.find(">c0<"), std::string::npos);
+  EXPECT_NE(svg.find(">c3<"), std::string::npos);
+  EXPECT_EQ(svg.find(">c1<"), std::string::npos);
+}
+
 TEST(SvgChart, EmptyChartsStillRender) {
   EXPECT_NE(renderCategoryChart({}).find("</svg>"), std::string::npos);
   EXPECT_NE(renderXYChart({}).find("</svg>"), std::string::npos);
