@@ -8,3 +8,28 @@ if(TARGET tmsarch_enumerate AND TARGET tmsarch_valves AND TARGET tmsarch_plant A
    AND TARGET tmsarch_sim)
   tmsarch_add_gtest(test_study_real SOURCES RealStudyTest.cpp LIBS tmsarch_study)
 endif()
+
+# tmsarch-cli study end to end: every output file, one time series per
+# architecture and scenario, and exit code 2 for bad input.
+if(TARGET tmsarch-cli)
+  set(study_out "${CMAKE_CURRENT_BINARY_DIR}/cli-study-out")
+  add_test(NAME cli_study_writes_every_output
+           COMMAND sh -c [=[
+rm -rf "$1" && "$0" study --sequences 2 --threads 2 --out "$1" >/dev/null 2>&1 || exit 1
+for f in results.json results.csv run.json report.html report.pdf; do test -s "$1/$f" || { echo "missing $f"; exit 1; }; done
+archs=$(ls "$1/architectures" | wc -l)
+test "$archs" -ge 1 || exit 1
+test "$(ls "$1/timeseries" | wc -l)" -eq $((13 * archs)) || { echo "time series count"; exit 1; }
+grep -q '<figure id="fig-pareto">' "$1/report.html" || exit 1
+echo ok]=] $<TARGET_FILE:tmsarch-cli> "${study_out}")
+  set_tests_properties(cli_study_writes_every_output PROPERTIES
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen" PASS_REGULAR_EXPRESSION "^ok" TIMEOUT 120)
+  foreach(bad "--threads;0" "--sequences;-3" "--cycle;/nonexistent.csv" "--timeseries;some")
+    string(REPLACE ";" "_" name "${bad}")
+    add_test(NAME cli_study_rejects${name}
+             COMMAND sh -c [=["$0" study --out "$1" $2 $3 2>&1; test $? -eq 2]=] $<TARGET_FILE:tmsarch-cli>
+                     "${study_out}-bad" ${bad})
+  endforeach()
+  add_test(NAME cli_study_requires_out COMMAND sh -c [=["$0" study 2>&1; test $? -eq 2]=] $<TARGET_FILE:tmsarch-cli>)
+  set_tests_properties(cli_study_requires_out PROPERTIES PASS_REGULAR_EXPRESSION "--out DIR is required")
+endif()
