@@ -23,7 +23,9 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
   cl.option("--project", "FILE", "project file (JSON); the embedded default project when omitted");
   cl.option("--sequences", "N", "random mode sequences to sample (default: the project's study settings)");
   cl.option("--seed", "S", "seed of the sampled sequences and tie choices");
-  cl.option("--policy", "first|random|all", "how ties between minimum augmentations are decided");
+  cl.option("--policy", "first|random|all",
+            "how ties between minimum augmentations are decided; all branches on every tie (each sequence "
+            "then is a search bounded by --max-states and --time-limit)");
   cl.flag("--exhaustive", "search every mode order (memoized) instead of sampling");
   cl.option("--max-states", "K", "state budget of the exhaustive search");
   cl.option("--time-limit", "SEC", "time budget of the exhaustive search");

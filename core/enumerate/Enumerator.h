@@ -48,12 +48,18 @@ struct EnumerationResult {
 // seeded from (seed, i, 1); policy `random` picks uniformly over the exact
 // list of minimum augmentations of each edge (every one keeps its chance),
 // `first` the lexicographically smallest new-line set (lowest port ids),
-// `all` branches over every one. Sequence results are merged in sequence
+// `all` branches over every one (a memoized search per sequence, bounded by
+// maxStates and timeLimit_s each). Sequence results are merged in sequence
 // order, so the architectures, their ids and the discovery curve are the
 // same for any thread count. An architecture's origin holds the order in
 // which its modes were added (enabled modes dropped early are placed where
 // they were dropped), and for `random` the tie seed (seed, i, 1), so
 // architectureFromSequence(origin) rebuilds it.
+//
+// Exhaustive: ExhaustiveSearch (memoized on the labelled port graph and the
+// modes left); statesExplored counts expanded states, sequencesExplored the
+// complete mode orders reached, discovery is against states. Its memo holds
+// every state and final graph, about 200 bytes each.
 EnumerationResult enumerateArchitectures(const Project& project, const EnumerationOptions& options,
                                          const ProgressCallback& progress = {}, const CancelFlag* cancel = nullptr);
 
