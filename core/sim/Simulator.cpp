@@ -82,9 +82,10 @@ class ScenarioRun {
     r.modesVisited.push_back(plant_.modes[current].mode);
 
     std::vector<double> abstol(total, project_.parameters.absolute_tolerance_K);
-    // The integrals only report (the energy balance holds for the discrete
-    // solution whatever their error): keep them from limiting the step.
-    for (int i = n; i < total; ++i) abstol[i] = 1e4;  // joules
+    // The energy integrals need 1e-5 of the energy moved (~1-10 MJ), not
+    // 1 J: 100 J keeps them from limiting the step while their Newton
+    // convergence still keeps the balance residual near 1e-5.
+    for (int i = n; i < total; ++i) abstol[i] = 1e2;  // joules
     const CvodeIntegrator::Rhs rhs = [this, n](double t, const double* s, double* ds) { model_.rhs(t, s, ds, ds + n); };
     CvodeIntegrator integrator(total, rhs, project_.parameters.relative_tolerance, abstol);
     std::string error;
