@@ -7,6 +7,7 @@
 
 #include "FakeStages.h"
 #include "study/ResultsFiles.h"
+#include "study/StudyMetrics.h"
 #include "study/StudyStages.h"
 
 namespace tmsarch {
@@ -161,6 +162,29 @@ TEST(StudyPipeline, ReportsProgressPerStageAndEachArchitectureOnce) {
   EXPECT_EQ(last["enumerate"].first, 5);
   ASSERT_EQ(done.size(), 5u);
   for (const auto& [id, n] : done) EXPECT_EQ(n, 1) << id;
+}
+
+TEST(StudyPipeline, WeightedScenarioSumsAsParetoAxes) {
+  // Weights w_s = s + 1 over the 13 scenarios: the weighted energy of
+  // architecture k is sum (s + 1)(1 + 0.1 k + 0.01 s).
+  Project p = project();
+  for (std::size_t s = 0; s < p.scenarios.size(); ++s) p.scenarios[s].weight = static_cast<double>(s + 1);
+  FakeStageConfig config;
+  config.unverified = {"arch-001"};
+  StudyResult r = runStudyWith(fakeStages(config), p, {}, {}, nullptr);
+  for (int k = 2; k <= 5; ++k) {
+    double expected = 0;
+    for (int s = 0; s < 13; ++s) expected += (s + 1) * (1.0 + 0.1 * k + 0.01 * s);
+    EXPECT_NEAR(*metricValue(p, r.architectures[k - 1], StudyMetric::WeightedEnergy), expected, 1e-9);
+  }
+  EXPECT_FALSE(metricValue(p, r.architectures[0], StudyMetric::WeightedEnergy));
+  // Valves (k) against the weighted time to comfort (the dynamic test has
+  // weight 13: odd k reach comfort at 100 k s, even k count 1800 s):
+  // (2, 23400) (3, 3900) (4, 23400) (5, 6500): the front is {2, 3}.
+  EXPECT_NEAR(*metricValue(p, r.architectures[2], StudyMetric::WeightedHeatTime), 13 * 300.0, 1e-9);
+  std::vector<bool> front = paretoFrontOver(p, r.architectures, StudyMetric::Valves, StudyMetric::WeightedHeatTime);
+  EXPECT_EQ(front, std::vector<bool>({false, true, true, false, false}));
+  EXPECT_EQ(metricFromKey(metricKey(StudyMetric::WeightedBatteryRise)), StudyMetric::WeightedBatteryRise);
 }
 
 TEST(StudyPipeline, TimeSeriesDetailKeepsTheColumnsAsked) {
