@@ -25,7 +25,7 @@ struct ScenarioResult {
   double deltaT_cabin_K = 0;
   double deltaT_battery_K = 0;
   double batteryRise_K = 0;
-  double energy_kWh = 0;          // compressor + pumps (paper Eq. 6)
+  double energy_kWh = 0;          // compressor + pumps (paper Eq. 6) + electric coolant heaters
   std::optional<double> tHeat_s;  // first time the cabin passes T_comfort
   std::vector<int> modesVisited;  // mode numbers in order
   double fanEnergy_kWh = 0;
