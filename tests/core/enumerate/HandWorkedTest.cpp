@@ -162,5 +162,18 @@ TEST(HandWorked, FourComponentProject) {
   EXPECT_EQ(first.modes[0].groups[0].pump, 0);
 }
 
+// Every reduced line here holds at most one junction-to-junction line (all
+// junctions are port junctions), so each is one default line long.
+TEST(HandWorked, LineLengthsFollowTheProjectDefault) {
+  Project p = test::fourComponentProject();
+  p.parameters.lines.length_m = 2.5;
+  auto a = architectureFromSequence(p, {1}, BranchPolicy::First);
+  for (const auto& l : a.lines) EXPECT_DOUBLE_EQ(l.length_m, 2.5);
+  EXPECT_DOUBLE_EQ(a.complexity.totalLineLength_m, 2.5 * 6);
+  EXPECT_EQ(a.complexity.lines, 6);
+  EXPECT_EQ(a.complexity.tJunctions, 2);
+  EXPECT_EQ(a.complexity.factor, 2);  // no valves placed yet
+}
+
 }  // namespace
 }  // namespace tmsarch
