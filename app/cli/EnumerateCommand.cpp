@@ -27,6 +27,9 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
             "how ties between minimum augmentations are decided; all branches on every tie (each sequence "
             "then is a search bounded by --max-states and --time-limit)");
   cl.flag("--exhaustive", "search every mode order (memoized) instead of sampling");
+  cl.flag("--symmetry-memo",
+          "exhaustive: memoize states up to port swaps (far fewer states; not exact in general, since ties "
+          "are broken by port ids)");
   cl.option("--max-states", "K", "state budget of the exhaustive search");
   cl.option("--time-limit", "SEC", "time budget of the exhaustive search");
   cl.option("--threads", "T", "worker threads for sampling (0 = all cores); results do not depend on it");
@@ -62,6 +65,7 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
     o.policy = *policy;
   }
   if (cl.has("--exhaustive")) o.exhaustive = true;
+  if (cl.has("--symmetry-memo")) o.symmetryMemo = true;
   if (cl.has("--max-states")) {
     auto v = cl.integer("--max-states", 1, std::numeric_limits<long long>::max(), err);
     if (!v) return kExitBadInput;

@@ -189,7 +189,7 @@ void sample(const EnumerationContext& ctx, const EnumerationOptions& o, const Pr
 void exhaustive(const EnumerationContext& ctx, const EnumerationOptions& o, const ProgressCallback& progress,
                 const CancelFlag* cancel, EnumerationResult& result) {
   UniqueSet unique(result);
-  ExhaustiveSearch search(ctx, o.policy, o.seed, {o.maxStates, o.timeLimit_s, cancel});
+  ExhaustiveSearch search(ctx, o.policy, o.seed, {o.maxStates, o.timeLimit_s, cancel, o.symmetryMemo});
   std::vector<int> all(ctx.routers.size());
   std::iota(all.begin(), all.end(), 0);
   std::int64_t leaves = 0;

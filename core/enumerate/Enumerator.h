@@ -19,8 +19,9 @@ struct EnumerationOptions {
   bool exhaustive = false;
   std::int64_t maxStates = 1'000'000;
   double timeLimit_s = 600;
-  int threads = 0;          // 0 = hardware concurrency; results never depend on it
-  std::string projectFile;  // names the project in diagnostics ("" = "<project>")
+  int threads = 0;            // 0 = hardware concurrency; results never depend on it
+  std::string projectFile;    // names the project in diagnostics ("" = "<project>")
+  bool symmetryMemo = false;  // exhaustive: memoize up to port swaps (faster, not exact; see ExhaustiveSearch)
 };
 EnumerationOptions enumerationOptions(const StudySettings& settings);
 

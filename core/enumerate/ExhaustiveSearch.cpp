@@ -39,7 +39,7 @@ std::vector<ModeRouter::Outcome> ExhaustiveSearch::outcomes(int mode, const Port
 void ExhaustiveSearch::expand(SequenceRun& run, std::vector<int>& remaining) {
   std::uint64_t mask = 0;
   for (int m : remaining) mask |= std::uint64_t{1} << m;
-  if (!seen_.insert(StateKey{run.graph, mask}).second) return;
+  if (!seen_.insert(StateKey{limits_.symmetryMemo ? portSwapNormalized(run.graph) : run.graph, mask}).second) return;
   if (remaining.empty()) {
     (*onLeaf_)(run, states_);
     return;

@@ -25,6 +25,10 @@ class ExhaustiveSearch {
     std::int64_t maxStates = 1'000'000;
     double timeLimit_s = 600;
     const CancelFlag* cancel = nullptr;
+    // Memoize on the port-swap-normalized graph instead: up to 2^n times
+    // fewer states, but no longer exact, since ties broken by port ids may
+    // route a relabelled state differently (an option for reach, off by default).
+    bool symmetryMemo = false;
   };
   // Called for every complete architecture state (all modes added), with the
   // states expanded so far. Leaves repeat when different paths reach the same

@@ -19,4 +19,26 @@ std::size_t PortGraph::hash() const {
   return static_cast<std::size_t>(h ^ (h >> 33));
 }
 
+PortGraph portSwapNormalized(const PortGraph& graph) {
+  const int n = graph.components();
+  if (n > kMaxSwapComponents) return graph;
+  PortGraph best = graph, candidate = graph;
+  std::vector<std::uint64_t> rows(graph.rows());
+  for (std::uint32_t swaps = 1; swaps < (1u << n); ++swaps) {
+    std::uint64_t even = 0;  // bit 2c set for every swapped component c
+    for (int c = 0; c < n; ++c)
+      if ((swaps >> c) & 1) even |= std::uint64_t{1} << (2 * c);
+    const std::uint64_t pairs = even | (even << 1);
+    std::vector<std::uint64_t> swapped(rows.size());
+    for (int j = 0; j < 2 * n; ++j) {
+      const std::uint64_t r = rows[j];
+      const std::uint64_t moved = (r & ~pairs) | ((r & even) << 1) | ((r >> 1) & even);
+      const int to = ((swaps >> (j >> 1)) & 1) ? (j ^ 1) : j;
+      swapped[to] = moved;
+    }
+    if (swapped < best.rows()) best = PortGraph::fromRows(n, std::move(swapped));
+  }
+  return best;
+}
+
 }  // namespace tmsarch

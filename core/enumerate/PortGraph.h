@@ -39,6 +39,12 @@ class PortGraph {
   int lineCount() const;
 
   const std::vector<std::uint64_t>& rows() const { return adj_; }
+  static PortGraph fromRows(int components, std::vector<std::uint64_t> rows) {
+    PortGraph g;
+    g.components_ = components;
+    g.adj_ = std::move(rows);
+    return g;
+  }
   std::size_t hash() const;
   bool operator==(const PortGraph&) const = default;
 
@@ -58,6 +64,14 @@ inline int lineCodeLow(int code) {
 inline int lineCodeHigh(int code) {
   return code % 64;
 }
+
+// The least relabelling of `graph` over every swap of ports a and b of any
+// set of components (lexicographic on rows): the same for all graphs that
+// differ only by which port is called a. Brute force over 2^n swaps, so
+// only for up to kMaxSwapComponents components; larger graphs are returned
+// unchanged.
+constexpr int kMaxSwapComponents = 10;
+PortGraph portSwapNormalized(const PortGraph& graph);
 
 struct PortGraphHash {
   std::size_t operator()(const PortGraph& g) const { return g.hash(); }

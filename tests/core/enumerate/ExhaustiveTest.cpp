@@ -70,6 +70,14 @@ TEST_P(ExhaustiveEqualsBruteForce, OnModeSubset) {
     EXPECT_EQ(a.origin.policy, "exhaustive");
     EXPECT_EQ(a.origin.sequence.size(), GetParam().size());
   }
+  // Memoizing up to port swaps is not exact in general; on these subsets it
+  // finds the same architectures from far fewer states.
+  o.symmetryMemo = true;
+  auto reduced = enumerateArchitectures(p, o);
+  EXPECT_TRUE(reduced.completed);
+  EXPECT_EQ(formsOf(reduced), expected);
+  EXPECT_LT(reduced.statesExplored, r.statesExplored);
+  o.symmetryMemo = false;
   // Sampling with `random` and `first` only ever finds architectures of the exhaustive set.
   o.exhaustive = false;
   o.sequences = 12;
@@ -95,6 +103,27 @@ TEST(Exhaustive, StateBudgetStopsAndSaysSo) {
   EXPECT_EQ(r.statesExplored, 50);
   ASSERT_FALSE(r.discovery.empty());
   EXPECT_EQ(r.discovery.back().explored, 50);
+}
+
+// Swapping the ports of any components gives the same normalized graph.
+TEST(Exhaustive, PortSwapNormalizationIsInvariant) {
+  PortGraph g(4);
+  g.addLine(0, 2);
+  g.addLine(1, 5);
+  g.addLine(3, 6);
+  g.addLine(4, 7);
+  g.addLine(0, 7);
+  // The same graph with the ports of components 1 and 3 swapped.
+  auto swap = [](int j) { return (j >> 1) == 1 || (j >> 1) == 3 ? j ^ 1 : j; };
+  PortGraph h(4);
+  for (auto [u, v] : std::vector<std::pair<int, int>>{{0, 2}, {1, 5}, {3, 6}, {4, 7}, {0, 7}})
+    h.addLine(swap(u), swap(v));
+  EXPECT_FALSE(g == h);
+  EXPECT_EQ(portSwapNormalized(g), portSwapNormalized(h));
+  EXPECT_EQ(portSwapNormalized(g).lineCount(), 5);
+  PortGraph other = g;
+  other.addLine(2, 5);
+  EXPECT_FALSE(portSwapNormalized(other) == portSwapNormalized(g));
 }
 
 TEST(Exhaustive, CancelStops) {
