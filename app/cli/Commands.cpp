@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <ostream>
 
+#include "model/Diagnostic.h"
+
 namespace tmsarch::cli {
 
 const std::vector<Command>& commands() {
@@ -49,8 +51,20 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     printUsage(out);
     return kExitOk;
   }
-  for (const auto& c : commands())
-    if (args[0] == c.name) return c.run(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  for (const auto& c : commands()) {
+    if (args[0] != c.name) continue;
+    // Subcommands report their own input errors; these catch what escapes
+    // them so that no input ends the program with an abort.
+    try {
+      return c.run(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      err << "tmsarch-cli " << c.name << ": error: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
   err << "tmsarch-cli: unknown command \"" << args[0] << "\"\n";
   printUsage(err);
   return kExitBadInput;

@@ -279,13 +279,7 @@ Architecture architectureFromJson(const Project& project, const nlohmann::json& 
 }
 
 Architecture parseArchitecture(const Project& project, std::string_view text, const std::string& file) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(JsonReader::parseErrorDiagnostic(text, file, e.byte, e.what()));
-  }
-  return architectureFromJson(project, root, file);
+  return architectureFromJson(project, JsonReader::parseDocument(text, file), file);
 }
 
 Architecture loadArchitecture(const Project& project, const std::string& path) {

@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "model/ArchitectureFile.h"
+#include "model/ProjectFile.h"
+
+namespace tmsarch {
+namespace {
+
+// A hand-made two-loop architecture for mode 5 of the default project:
+// LCC and CAB in one loop, RAD1 and CHL in another, joined by a valved line
+// between the two junctions.
+Architecture twoLoops(const Project& p) {
+  Architecture a;
+  a.id = "arch-007";
+  a.origin = {{5, 12}, 42, "random"};
+  auto comp = [&](const char* id) { return ArchNode{ArchNode::Kind::Component, p.componentIndex(id)}; };
+  a.nodes = {comp("LCC"), comp("CAB"), comp("RAD1"), comp("CHL"), ArchNode{}, ArchNode{}};
+  // 0 LCC-CAB, 1 CAB-J1, 2 J1-LCC, 3 RAD1-CHL, 4 CHL-J2, 5 J2-RAD1, 6 J1-J2 (valve)
+  a.lines = {{0, 1, false, 1}, {1, 4, false, 1}, {4, 0, false, 2}, {2, 3, false, 1},
+             {3, 5, false, 1}, {5, 2, false, 1}, {4, 5, true, 1.5}};
+  ModeRouting m;
+  m.mode = 5;
+  m.groups = {{{p.componentIndex("LCC"), p.componentIndex("CAB")}, p.componentIndex("LCC"), {0, 1, 2}},
+              {{p.componentIndex("CHL"), p.componentIndex("RAD1")}, p.componentIndex("CHL"), {3, 4, 5}}};
+  m.closedValves = {6};
+  a.modes = {m};
+  a.complexity = {1, 2, 0, 3, 7, 8.5, 0, 0, 1, 3};
+  a.canonicalForm = "00ff";
+  return a;
+}
+
+TEST(ArchitectureFile, RoundTripIsExact) {
+  const Project& p = defaultProject();
+  const Architecture a = twoLoops(p);
+  const std::string text = serializeArchitecture(p, a);
+  const Architecture back = parseArchitecture(p, text, "a.json");
+  EXPECT_EQ(back, a);
+  EXPECT_EQ(serializeArchitecture(p, back), text);
+}
+
+TEST(ArchitectureFile, WritesTheSpecFormat) {
+  const Project& p = defaultProject();
+  const auto j = architectureToJson(p, twoLoops(p));
+  EXPECT_EQ(j["format"], "tmsarch-architecture/1");
+  EXPECT_EQ(j["nodes"][4]["id"], "J1");
+  EXPECT_EQ(j["nodes"][4]["kind"], "junction");
+  EXPECT_EQ(j["lines"][6]["a"], "J1");
+  EXPECT_EQ(j["lines"][6]["b"], "J2");
+  EXPECT_EQ(j["lines"][6]["valve"], true);
+  EXPECT_EQ(j["modes"][0]["groups"][1]["pump"], "CHL");
+  EXPECT_EQ(j["modes"][0]["closed_valves"], nlohmann::json::array({6}));
+  EXPECT_EQ(j["complexity"]["factor"], 3);
+}
+
+TEST(ArchitectureFile, SaveIsAtomicAndLoadsBack) {
+  const Project& p = defaultProject();
+  const auto dir = std::filesystem::temp_directory_path() / "tmsarch-archfile-test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "arch.json").string();
+  saveArchitecture(p, twoLoops(p), path);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp-save"));
+  EXPECT_EQ(loadArchitecture(p, path), twoLoops(p));
+  std::filesystem::remove_all(dir);
+}
+
+// Every structural problem is reported with its JSON pointer.
+struct BadCase {
+  const char* name;
+  const char* pointer;  // JSON pointer, or "line" for a syntax error
+  const char* words;
+  std::function<void(nlohmann::json&)> breakIt;
+};
+
+TEST(ArchitectureFile, StructuralErrorsAreLocated) {
+  const Project& p = defaultProject();
+  const std::vector<BadCase> cases = {
+      {"wrong format", "/format", "not a tmsarch architecture", [](auto& j) { j["format"] = "x"; }},
+      {"unknown component", "/nodes/0/id", "unknown component \"XYZ\"", [](auto& j) { j["nodes"][0]["id"] = "XYZ"; }},
+      {"component twice", "/nodes/1/id", "appears twice", [](auto& j) { j["nodes"][1]["id"] = "LCC"; }},
+      {"unknown node kind", "/nodes/4/kind", "unknown node kind", [](auto& j) { j["nodes"][4]["kind"] = "tee"; }},
+      {"dangling line", "/lines/6/b", "unknown node \"J9\"", [](auto& j) { j["lines"][6]["b"] = "J9"; }},
+      {"line id out of order", "/lines/2/id", "is not its position", [](auto& j) { j["lines"][2]["id"] = 5; }},
+      {"unknown mode", "/modes/0/mode", "mode 99 is not defined", [](auto& j) { j["modes"][0]["mode"] = 99; }},
+      {"bad line reference", "/modes/0/closed_valves/0", "not a line id",
+       [](auto& j) { j["modes"][0]["closed_valves"][0] = 70; }},
+      {"negative length", "/lines/0/length_m", "length_m", [](auto& j) { j["lines"][0]["length_m"] = -1; }},
+      {"unknown key", "/lines/0/colour", "unknown key", [](auto& j) { j["lines"][0]["colour"] = "red"; }},
+  };
+  for (const auto& c : cases) {
+    auto j = architectureToJson(p, twoLoops(p));
+    c.breakIt(j);
+    try {
+      parseArchitecture(p, j.dump(), "bad.json");
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const InputError& e) {
+      bool found = false;
+      for (const auto& d : e.diagnostics())
+        found = found || (d.file == "bad.json" && d.where == c.pointer && d.message.find(c.words) != std::string::npos);
+      EXPECT_TRUE(found) << c.name << ": " << e.what();
+    }
+  }
+}
+
+TEST(ArchitectureFile, HostileTextIsAnInputErrorNotACrash) {
+  const Project& p = defaultProject();
+  for (const char* text : {"{\"format\": 1e999}", "{", "[1,2]", "", "{\"nodes\": {\"a\": 1}}"}) {
+    EXPECT_THROW(parseArchitecture(p, text, "x.json"), InputError) << text;
+  }
+  try {
+    parseArchitecture(p, "{\n  \"id\": \"a\",\n  \"nodes\": [,]\n}", "x.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).where.rfind("line 3", 0), 0u) << e.what();
+  }
+}
+
+TEST(ArchitectureFile, MissingFileNamesIt) {
+  try {
+    loadArchitecture(defaultProject(), "/nonexistent/arch.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).file, "/nonexistent/arch.json");
+  }
+}
+
+}  // namespace
+}  // namespace tmsarch
