@@ -142,11 +142,15 @@ std::optional<double> CommandLine::number(const std::string& name, double min, d
 
 void CommandLine::printHelp(std::ostream& out) const {
   out << "usage: tmsarch-cli " << command_ << " " << usage_ << "\n\n" << description_ << "\n\n";
-  if (!positionalName_.empty()) out << "  " << std::left << std::setw(24) << positionalName_ << positionalHelp_ << "\n";
-  for (const auto& s : specs_) {
-    std::string left = s.name + (s.valueName.empty() ? "" : " " + s.valueName);
-    out << "  " << std::left << std::setw(24) << left << s.help << "\n";
-  }
+  // A name too long for the column gets its help on the next line.
+  const auto row = [&out](const std::string& left, const std::string& help) {
+    constexpr std::size_t kColumn = 24;
+    out << "  " << std::left << std::setw(kColumn) << left;
+    if (left.size() >= kColumn) out << "\n  " << std::string(kColumn, ' ');
+    out << help << "\n";
+  };
+  if (!positionalName_.empty()) row(positionalName_, positionalHelp_);
+  for (const auto& s : specs_) row(s.name + (s.valueName.empty() ? "" : " " + s.valueName), s.help);
   if (!epilog_.empty()) out << "\n" << epilog_ << "\n";
 }
 

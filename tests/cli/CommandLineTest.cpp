@@ -132,5 +132,15 @@ TEST(CommandLine, DoubleDash) {
   EXPECT_EQ(cl.positional(), (std::vector<std::string>{"--seed", "-x"}));
 }
 
+TEST(CommandLine, LongOptionNamesPutTheirHelpOnTheNextLine) {
+  CommandLine cl("demo", "", "A demo.");
+  cl.option("--policy", "first|random|all", "tie breaking");
+  std::ostringstream out;
+  cl.printHelp(out);
+  EXPECT_NE(out.str().find("  --policy first|random|all\n" + std::string(26, ' ') + "tie breaking\n"),
+            std::string::npos)
+      << out.str();
+}
+
 }  // namespace
 }  // namespace tmsarch::cli
