@@ -52,8 +52,10 @@ struct Complexity {
   int lines = 0;
   double totalLineLength_m = 0;
   // Multi-way consolidation (SPEC 4, last paragraph): in-line valves that
-  // merge into 3-/4-way valves; `multiwayFactor` counts each multi-way valve
-  // once and the remaining in-line valves one each.
+  // merge into 3-/4-way valves. A multi-way valve takes the place of its
+  // junction piece and of the valves it absorbs, so `multiwayFactor` =
+  // remaining in-line valves + T-junctions + cross-junctions (each multi-way
+  // valve counted once, where its junction piece was).
   int threeWayValves = 0;
   int fourWayValves = 0;
   int inlineValvesAfterMerge = 0;
