@@ -15,19 +15,10 @@ namespace {
 // The full pipeline on enumerated architectures: every default scenario
 // runs, conserves energy, and the dynamic winter test behaves as SPEC 7.6
 // describes.
-class EnumeratedArchitecture : public ::testing::TestWithParam<int> {
- protected:
-  static Project calibrated() {
-    Project p = defaultProject();
-    // The calibrated battery thermal mass (resources/calibration.md); a no-op
-    // once the default project carries it.
-    p.components[p.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.7e6;
-    return p;
-  }
-};
+class EnumeratedArchitecture : public ::testing::TestWithParam<int> {};
 
 TEST_P(EnumeratedArchitecture, EveryDefaultScenarioRunsAndConservesEnergy) {
-  const Project project = calibrated();
+  const Project& project = defaultProject();
   std::vector<int> sequence(project.modes.size());
   for (std::size_t i = 0; i < sequence.size(); ++i) sequence[i] = project.modes[i].number;
   // Rotate the sequence so that each parameter gives another architecture.
@@ -60,12 +51,18 @@ INSTANTIATE_TEST_SUITE_P(Sequences, EnumeratedArchitecture, ::testing::Values(0,
 namespace tmsarch {
 namespace {
 
+// The results below depend on the calibrated battery thermal mass
+// (resources/calibration.md); the shipped default project must carry it.
+TEST(DefaultStudyArchitectures, DefaultProjectCarriesTheCalibratedBatteryMass) {
+  const Project& p = defaultProject();
+  EXPECT_EQ(p.components[p.componentIndex("BAT")].param("thermal_mass_J_per_K"), 0.7e6);
+}
+
 // Every architecture of the default study (150 seeded sequences): the
 // dynamic winter test visits 1 -> 2 -> 6 and reaches comfort in 3-15
 // minutes, the fixed mode-1 heating COP is plausible.
 TEST(DefaultStudyArchitectures, DynamicWinterTestOnEveryOne) {
   Project project = defaultProject();
-  project.components[project.componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.7e6;
   EnumerationResult found = enumerateArchitectures(project, enumerationOptions(project.study));
   ASSERT_GT(found.architectures.size(), 3u);
   const Scenario& dynamic = *project.findScenario("dynamic-winter");

@@ -13,9 +13,6 @@ class HandPlantSimulation : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     project = new Project(defaultProject());
-    // The calibrated battery thermal mass (resources/calibration.md); a no-op
-    // once the default project carries it.
-    project->components[project->componentIndex("BAT")].params["thermal_mass_J_per_K"] = 0.7e6;
     plant = new PlantNetwork(testing::handPlant(*project));
   }
   static void TearDownTestSuite() {
