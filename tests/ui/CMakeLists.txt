@@ -20,3 +20,7 @@ tmsarch_add_qttest(test_ui_study)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt")
   add_subdirectory(report)
 endif()
+
+# Not a test: writes the README screenshots (see ui_screenshots.cpp).
+add_executable(ui_screenshots ui_screenshots.cpp UiTestSupport.h UiTestSupport.cpp)
+target_link_libraries(ui_screenshots PRIVATE tmsarch_ui Qt6::Test tmsarch_warnings)

@@ -15,7 +15,11 @@ void dragInView(QGraphicsView* view, const QPointF& fromScene, const QPointF& to
   const QPoint to = view->mapFromScene(toScene);
   QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
   constexpr int kSteps = 5;
-  for (int i = 1; i <= kSteps; ++i) QTest::mouseMove(viewport, from + (to - from) * i / kSteps);
+  // Moves go through the window: the widget overload of mouseMove only
+  // moves the cursor, which the offscreen platform does not turn into events.
+  QWidget* top = viewport->window();
+  for (int i = 1; i <= kSteps; ++i)
+    QTest::mouseMove(top->windowHandle(), viewport->mapTo(top, from + (to - from) * i / kSteps));
   QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, to);
 }
 

@@ -146,7 +146,11 @@ class DocumentTest : public QObject {
     setComponentPump(p, a, false);
     QCOMPARE(p.pumpPriority, (std::vector<std::string>{"CHL", "LCC", "RAD2", "DT"}));
     // The edited project still loads: a round trip through the file format.
-    QVERIFY(parseProject(serializeProject(p), "t") == p);
+    try {
+      QVERIFY(parseProject(serializeProject(p), "t") == p);
+    } catch (const InputError& e) {
+      QFAIL(formatDiagnostics(e.diagnostics()).c_str());
+    }
   }
 };
 

@@ -4,6 +4,7 @@
 // and reopening. Also the conditions form, the component library and the
 // unsaved-changes prompt.
 #include <QCheckBox>
+#include <QComboBox>
 #include <QGraphicsView>
 #include <QLineEdit>
 #include <QListWidget>
@@ -17,6 +18,7 @@
 #include "document/ProjectDocument.h"
 #include "main/MainWindow.h"
 #include "main/RecentFiles.h"
+#include "model/ProjectFile.h"
 #include "modes/ConstraintGraphScene.h"
 #include "modes/ModeConditionsForm.h"
 #include "modes/ModeEditor.h"
@@ -89,8 +91,21 @@ class ModeEditorTest : public QObject {
     QCOMPARE(p.modes[1].edges, (std::vector<HeatTransfer>{{rad1, chl}}));
     QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(p.modes[1].edges, both);
-    // Two groups {LCC,CAB} and {RAD1,CHL}, each with a pump: nothing to report.
-    QVERIFY(w.document()->diagnosticsUnder("/modes/1").empty());
+    // Two groups {LCC,CAB} and {RAD1,CHL}, each with a pump: the graph is
+    // fine. Only the conditions (still the defaults) overlap mode 1's.
+    const auto problems = w.document()->diagnosticsUnder("/modes/1");
+    QVERIFY(!problems.empty());
+    for (const auto& d : problems) QCOMPARE(QString::fromStdString(d.where), QString("/modes/1/conditions"));
+    QCOMPARE(editor->problems()->count(), static_cast<int>(problems.size()));
+    // Summer with a heated cabin is a situation no other mode covers: step
+    // the season selector down from winter with the keyboard.
+    QComboBox* season = editor->conditionsForm()->findChild<QComboBox*>("season");
+    QVERIFY(season);
+    season->setFocus();
+    QTest::keyClick(season, Qt::Key_Down);
+    QCOMPARE(p.modes[1].conditions.season, Season::Summer);
+    QVERIFY2(w.document()->diagnosticsUnder("/modes/1").empty(),
+             formatDiagnostics(w.document()->diagnosticsUnder("/modes/1")).c_str());
     QVERIFY(editor->problems()->isHidden());
 
     QTemporaryDir dir;
@@ -101,6 +116,7 @@ class ModeEditorTest : public QObject {
     QCOMPARE(w.recentFiles()->files().front(), path);
 
     MainWindow reopened;
+    reopened.setQuietErrors(true);
     QVERIFY(reopened.openProject(path));
     const Project& q = reopened.document()->project();
     QCOMPARE(q.modes.size(), modesBefore + 1);
@@ -159,7 +175,9 @@ class ModeEditorTest : public QObject {
     QTest::keyClicks(id, "INV");
     QTest::keyClick(id, Qt::Key_Return);
     QCOMPARE(p.components[7].id, std::string("INV"));
-    QTest::mouseClick(lib->pumpCheck(), Qt::LeftButton);
+    QVERIFY(lib->pumpCheck()->isEnabled());
+    // On the box itself: a wide check box only reacts on its box and text.
+    QTest::mouseClick(lib->pumpCheck(), Qt::LeftButton, Qt::NoModifier, QPoint(8, lib->pumpCheck()->height() / 2));
     QVERIFY(p.components[7].pump.has_value());
     QCOMPARE(p.pumpPriority.back(), std::string("INV"));
     // The new component is a node of the mode canvas.

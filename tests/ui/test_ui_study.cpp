@@ -4,9 +4,11 @@
 // selects that architecture in the table and the view; the mode selector
 // greys closed valves; a running study cancels promptly; reports export.
 #include <qcustomplot.h>
+#include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -90,8 +92,11 @@ class StudyTest : public QObject {
     QVERIFY(w.runner()->isRunning());
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(finished.wait(90000));
+    // The architecture view lays out in the background; that too must not stall.
+    QTRY_VERIFY(!w.architectureView()->drawingPending());
     worstStall_ms_ = probe.worst_ms();
     QCOMPARE(failed.count(), 0);
+    worstStall_ms_ = probe.worst_ms();
     QVERIFY2(worstStall_ms_ < 100, qPrintable(QString("event loop stalled %1 ms").arg(worstStall_ms_)));
 
     const auto result = finished.takeFirst().at(0).value<std::shared_ptr<const StudyResult>>();
@@ -157,12 +162,18 @@ class StudyTest : public QObject {
       }
     if (target < 0) QSKIP("every point of this tiny study overlaps another");
     const QPoint pixel = chart->pointPixel(target)->toPoint();
-    QTest::mouseMove(chart->plot(), pixel);
-    QVERIFY(chart->hoverText().startsWith(QString::fromStdString(w.results()->at(target)->arch.id)));
+    // A hover move delivered to the plot itself: QTest::mouseMove only moves
+    // the cursor, which the offscreen platform does not turn into events.
+    QMouseEvent hover(QEvent::MouseMove, QPointF(pixel), QPointF(chart->plot()->mapToGlobal(pixel)), Qt::NoButton,
+                      Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(chart->plot(), &hover);
+    QVERIFY2(chart->hoverText().startsWith(QString::fromStdString(w.results()->at(target)->arch.id)),
+             qPrintable(chart->hoverText()));
     QTest::mouseClick(chart->plot(), Qt::LeftButton, Qt::NoModifier, pixel);
     QCOMPARE(w.selection()->current(), target);
     QCOMPARE(w.architectureTable()->selectedRow(), target);
     QCOMPARE(w.architectureView()->shownArchitecture(), target);
+    QTRY_VERIFY(!w.architectureView()->drawingPending());
     QCOMPARE(chart->highlightedRow(), target);
 
     // Selecting another architecture in the table rings its point.
@@ -197,12 +208,15 @@ class StudyTest : public QObject {
     ArchitectureViewPanel* view = w.architectureView();
     const Architecture& a = w.results()->at(row)->arch;
     QCOMPARE(view->modeSelector()->currentIndex(), 0);
+    QTRY_VERIFY(!view->drawingPending());
+    QCOMPARE(view->scene()->lines().size(), a.lines.size());
     for (const DrawnLine& l : view->scene()->lines()) QVERIFY(!l.closed);
 
     // Pick the mode with the keyboard: focus the selector and step down.
     view->modeSelector()->setFocus();
     for (int i = 0; i <= modeIndex; ++i) QTest::keyClick(view->modeSelector(), Qt::Key_Down);
     QCOMPARE(view->shownMode(), modeIndex);
+    QTRY_VERIFY(!view->drawingPending());
     const auto& lines = view->scene()->lines();
     const auto& closed = a.modes[modeIndex].closedValves;
     for (int l = 0; l < static_cast<int>(lines.size()); ++l) {

@@ -5,14 +5,17 @@
 namespace tmsarch::ui {
 
 int addComponent(Project& project, ComponentKind kind) {
-  std::string id;
-  for (int n = 1;; ++n) {
-    id = "NEW" + std::to_string(n);
-    if (project.componentIndex(id) < 0) break;
-  }
+  // Ids and names must both be unique (reports tell components apart by name).
+  auto nameTaken = [&](const std::string& name) {
+    for (const auto& c : project.components)
+      if (c.name == name) return true;
+    return false;
+  };
+  int n = 1;
+  while (project.componentIndex("NEW" + std::to_string(n)) >= 0 || nameTaken("new component " + std::to_string(n))) ++n;
   Component c;
-  c.id = id;
-  c.name = "new component";
+  c.id = "NEW" + std::to_string(n);
+  c.name = "new component " + std::to_string(n);
   c.kind = kind;
   project.components.push_back(c);
   return static_cast<int>(project.components.size()) - 1;

@@ -153,7 +153,12 @@ void MainWindow::buildMenus() {
   undo_->setShortcut(QKeySequence::Undo);
   undo_->setIcon(style->standardIcon(QStyle::SP_ArrowBack));
   redo_ = document_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  // Both usual redo keys on every platform (the offscreen platform has no
+  // theme key bindings of its own).
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+    if (!redoKeys.contains(k)) redoKeys << k;
+  redo_->setShortcuts(redoKeys);
   redo_->setIcon(style->standardIcon(QStyle::SP_ArrowForward));
   edit->addAction(undo_);
   edit->addAction(redo_);
@@ -245,7 +250,13 @@ bool MainWindow::saveProjectTo(const QString& path) {
     return false;
   }
   recent_->add(path);
-  statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
+  const std::size_t problems = document_->diagnostics().size();
+  // Saved as typed, so nothing is lost; but the loader refuses a project
+  // with problems, so say so.
+  statusBar()->showMessage(
+      problems == 0 ? tr("Saved %1").arg(path)
+                    : tr("Saved %1 with %2 problem(s): fix them before opening it again").arg(path).arg(problems),
+      problems == 0 ? 3000 : 10000);
   return true;
 }
 

@@ -44,6 +44,7 @@ ModeConditionsForm::ModeConditionsForm(QWidget* parent)
       batteryAction_(makeCombo(actionLabels())),
       drivetrain_(new BandEdit),
       drivetrainAction_(makeCombo(actionLabels())) {
+  season_->setObjectName(QStringLiteral("season"));
   auto* form = new QFormLayout(this);
   number_->setRange(1, 999);
   number_->setToolTip(tr("The mode number that scenarios and reports refer to"));

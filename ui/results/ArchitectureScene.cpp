@@ -8,7 +8,6 @@
 #include <QPainterPath>
 #include <QPen>
 #include <cmath>
-#include <exception>
 
 #include "modes/KindColours.h"
 #include "plant/ArchitectureLayout.h"
@@ -67,19 +66,10 @@ void ArchitectureScene::showMessage(const QString& message) {
 }
 
 void ArchitectureScene::showArchitecture(const Project& project, const Architecture& arch, int modeIndex,
-                                         const std::vector<double>& flows_Lpm) {
+                                         const ArchitectureLayout& layout, const std::vector<double>& flows_Lpm) {
   clear();
   lines_.assign(arch.lines.size(), DrawnLine{});
   error_.clear();
-  ArchitectureLayout layout;
-  try {
-    ArchitectureView view;
-    view.modeIndex = modeIndex;
-    layout = layoutArchitecture(project, arch, view);
-  } catch (const std::exception& e) {
-    showMessage(tr("No layout: %1").arg(QString::fromUtf8(e.what())));
-    return;
-  }
   const bool modeView = modeIndex >= 0;
   QFont small;
   small.setPointSizeF(7);

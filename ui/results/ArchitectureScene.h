@@ -7,6 +7,7 @@
 
 #include "model/Architecture.h"
 #include "model/Project.h"
+#include "plant/ArchitectureLayout.h"
 
 namespace tmsarch::ui {
 
@@ -32,10 +33,11 @@ class ArchitectureScene : public QGraphicsScene {
  public:
   explicit ArchitectureScene(QObject* parent = nullptr);
 
-  // `modeIndex` -1 shows the architecture alone; `flows_Lpm` per line (may
-  // be empty) labels the lines.
+  // `layout` is layoutArchitecture(project, arch, {modeIndex}); `modeIndex`
+  // -1 shows the architecture alone; `flows_Lpm` per line (may be empty)
+  // labels the lines.
   void showArchitecture(const Project& project, const Architecture& arch, int modeIndex,
-                        const std::vector<double>& flows_Lpm);
+                        const ArchitectureLayout& layout, const std::vector<double>& flows_Lpm);
   void showMessage(const QString& message);
 
   const std::vector<DrawnLine>& lines() const { return lines_; }

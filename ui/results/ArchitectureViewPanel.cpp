@@ -1,11 +1,14 @@
 #include "results/ArchitectureViewPanel.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPointer>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QThreadPool>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <exception>
@@ -56,6 +59,8 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
   connect(mode_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
   connect(selection_, &ArchitectureSelection::currentChanged, this, [this] { redraw(); });
   connect(results_, &StudyResults::reset, this, [this] {
+    ++generation_;
+    cache_.clear();
     fillModes();
     redraw();
   });
@@ -77,38 +82,52 @@ void ArchitectureViewPanel::fillModes() {
   mode_->setCurrentIndex(keep >= 0 && keep < mode_->count() ? keep : 0);
 }
 
-std::vector<double> ArchitectureViewPanel::lineFlows(int modeIndex, QString* error) const {
-  const ArchitectureResult* r = results_->at(shown_);
-  std::vector<double> flows;
-  if (!r || modeIndex < 0) return flows;
+namespace {
+
+// Runs on a pool thread: everything it reads is its own copy.
+ArchitectureViewPanel::Drawing computeDrawing(const Project& project, const Architecture& arch, int modeIndex) {
+  ArchitectureViewPanel::Drawing d;
   try {
-    const Project& p = results_->project();
-    const PlantNetwork plant = buildPlant(p, r->arch);
-    const HydraulicSolution h = solveHydraulics(p, plant, modeIndex);
+    ArchitectureView view;
+    view.modeIndex = modeIndex;
+    d.layout = layoutArchitecture(project, arch, view);
+  } catch (const std::exception& e) {
+    d.error = QObject::tr("no layout: %1").arg(QString::fromUtf8(e.what()));
+    return d;
+  }
+  if (modeIndex < 0) return d;
+  try {
+    const PlantNetwork plant = buildPlant(project, arch);
+    const HydraulicSolution h = solveHydraulics(project, plant, modeIndex);
     if (!h.converged) {
-      *error = tr("hydraulics did not converge: %1").arg(QString::fromStdString(h.error));
-      return flows;
+      d.error = QObject::tr("hydraulics did not converge: %1").arg(QString::fromStdString(h.error));
+      return d;
     }
-    flows.assign(r->arch.lines.size(), 0.0);
-    std::vector<bool> seen(flows.size(), false);
+    d.flows_Lpm.assign(arch.lines.size(), 0.0);
+    std::vector<bool> seen(d.flows_Lpm.size(), false);
     for (std::size_t e = 0; e < plant.elements.size() && e < h.flow_m3_per_s.size(); ++e) {
       const PlantElement& el = plant.elements[e];
       const bool onLine = el.kind == ElementKind::Line || el.kind == ElementKind::Valve;
-      if (!onLine || el.archLine < 0 || el.archLine >= static_cast<int>(flows.size()) || seen[el.archLine]) continue;
-      flows[static_cast<std::size_t>(el.archLine)] = h.flow_m3_per_s[e] * 60000.0;  // m^3/s -> L/min
+      if (!onLine || el.archLine < 0 || el.archLine >= static_cast<int>(seen.size()) ||
+          seen[static_cast<std::size_t>(el.archLine)])
+        continue;
+      d.flows_Lpm[static_cast<std::size_t>(el.archLine)] = h.flow_m3_per_s[e] * 60000.0;  // m^3/s -> L/min
       seen[static_cast<std::size_t>(el.archLine)] = true;
     }
   } catch (const std::exception& e) {
-    *error = QString::fromUtf8(e.what());
-    flows.clear();
+    d.error = QObject::tr("no flows: %1").arg(QString::fromUtf8(e.what()));
+    d.flows_Lpm.clear();
   }
-  return flows;
+  return d;
 }
+
+}  // namespace
 
 void ArchitectureViewPanel::redraw() {
   shown_ = selection_->current();
   const ArchitectureResult* r = results_->at(shown_);
   if (!r) {
+    pending_ = false;
     scene_->showMessage(tr("Run a study and select an architecture."));
     info_->clear();
     schedule_->clear();
@@ -117,9 +136,43 @@ void ArchitectureViewPanel::redraw() {
     return;
   }
   const int m = shownMode();
-  QString flowError;
-  const std::vector<double> flows = lineFlows(m, &flowError);
-  scene_->showArchitecture(results_->project(), r->arch, m, flows);
+  const auto key = std::make_pair(r->arch.id, m);
+  fillSchedule();
+  if (auto it = cache_.find(key); it != cache_.end()) {
+    pending_ = false;
+    draw(*it->second);
+    return;
+  }
+  pending_ = true;
+  info_->setText(tr("<b>%1</b>: laying out…").arg(QString::fromStdString(r->arch.id)));
+  QPointer<ArchitectureViewPanel> self(this);
+  const int generation = generation_;
+  QThreadPool::globalInstance()->start([self, generation, key, project = results_->project(), arch = r->arch, m] {
+    auto drawing = std::make_shared<const Drawing>(computeDrawing(project, arch, m));
+    // Delivered on the GUI thread, where the QPointer check is safe.
+    QMetaObject::invokeMethod(
+        qApp,
+        [self, generation, key, drawing] {
+          if (!self || self->generation_ != generation) return;
+          self->cache_[key] = drawing;
+          const ArchitectureResult* now = self->results_->at(self->shown_);
+          if (now && now->arch.id == key.first && self->shownMode() == key.second) {
+            self->pending_ = false;
+            self->draw(*drawing);
+          }
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void ArchitectureViewPanel::draw(const Drawing& drawing) {
+  const ArchitectureResult* r = results_->at(shown_);
+  if (!r) return;
+  const int m = shownMode();
+  if (drawing.layout.nodes.empty() && !drawing.error.isEmpty())
+    scene_->showMessage(drawing.error);
+  else
+    scene_->showArchitecture(results_->project(), r->arch, m, drawing.layout, drawing.flows_Lpm);
   view_->fitAll();
   const Complexity& c = r->arch.complexity;
   QString text = tr("<b>%1</b>: %2 valves, %3 T-junctions, %4 crosses — complexity factor %5 (multi-way %6)")
@@ -129,10 +182,9 @@ void ArchitectureViewPanel::redraw() {
                      .arg(c.crossJunctions)
                      .arg(c.factor)
                      .arg(c.multiwayFactor);
-  if (!flowError.isEmpty())
-    text += tr("<br><span style='color:#b00020'>No flows: %1</span>").arg(flowError.toHtmlEscaped());
+  if (!drawing.error.isEmpty())
+    text += QStringLiteral("<br><span style='color:#b00020'>%1</span>").arg(drawing.error.toHtmlEscaped());
   info_->setText(text);
-  fillSchedule();
 }
 
 void ArchitectureViewPanel::fillSchedule() {

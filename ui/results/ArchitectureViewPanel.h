@@ -1,7 +1,13 @@
 #pragma once
 
 #include <QWidget>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
 #include <vector>
+
+#include "plant/ArchitectureLayout.h"
 
 class QComboBox;
 class QLabel;
@@ -28,16 +34,30 @@ class ArchitectureViewPanel : public QWidget {
   QTableWidget* schedule() const { return schedule_; }
   int shownArchitecture() const { return shown_; }
   int shownMode() const;  // index into Project::modes, -1 for the plain architecture
+  // True while the layout of what is to be shown is computed in the
+  // background (Graphviz spline routing takes a good fraction of a second;
+  // the event loop must not wait for it).
+  bool drawingPending() const { return pending_; }
+
+  // A layout and the line flows of one architecture in one mode.
+  struct Drawing {
+    ArchitectureLayout layout;
+    std::vector<double> flows_Lpm;  // per line; empty without a mode or a solution
+    QString error;                  // layout or hydraulics problem
+  };
 
  private:
   void redraw();
   void fillModes();
   void fillSchedule();
-  std::vector<double> lineFlows(int modeIndex, QString* error) const;
+  void draw(const Drawing& drawing);
 
   StudyResults* results_;
   ArchitectureSelection* selection_;
   int shown_ = -1;
+  bool pending_ = false;
+  int generation_ = 0;  // of the results: a new study invalidates the cache
+  std::map<std::pair<std::string, int>, std::shared_ptr<const Drawing>> cache_;  // (architecture id, mode)
   QComboBox* mode_;
   ArchitectureScene* scene_;
   ZoomableGraphicsView* view_;

@@ -14,7 +14,7 @@ namespace {
 
 // Column lookup by the names the simulation writes (SPEC 7.7), tolerant of
 // small variations in naming.
-int findColumn(const TimeSeries& s, std::initializer_list<const char*> candidates) {
+int findColumn(const TimeSeries& s, const std::vector<const char*>& candidates) {
   for (const char* want : candidates)
     for (int c = 0; c < static_cast<int>(s.columns.size()); ++c)
       if (QString::fromStdString(s.columns[static_cast<std::size_t>(c)])
@@ -30,7 +30,7 @@ int findColumn(const TimeSeries& s, std::initializer_list<const char*> candidate
 
 struct Trace {
   const char* name;
-  std::initializer_list<const char*> columns;
+  std::vector<const char*> columns;  // a vector: an initializer_list member would dangle
   QColor colour;
   bool power;  // bottom plot, W shown as kW
 };
