@@ -93,4 +93,10 @@ CanonicalForm canonicalForm(const Architecture& arch) {
   return out;
 }
 
+void releaseCanonicalFormBuffers() {
+  nauty_freedyn();
+  nautil_freedyn();
+  naugraph_freedyn();
+}
+
 }  // namespace tmsarch

@@ -20,4 +20,8 @@ struct CanonicalForm {
 
 CanonicalForm canonicalForm(const Architecture& arch);
 
+// Frees nauty's per-thread work arrays; a thread that computed canonical
+// forms calls it before it ends, or the arrays leak with the thread.
+void releaseCanonicalFormBuffers();
+
 }  // namespace tmsarch

@@ -163,6 +163,7 @@ void sample(const EnumerationContext& ctx, const EnumerationOptions& o, const Pr
         }
         completes[slot] = complete;
       }
+      releaseCanonicalFormBuffers();
     };
     if (threads == 1) {
       work();
