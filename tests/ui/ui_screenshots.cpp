@@ -1,6 +1,6 @@
 // Takes the README screenshots of each main view (run under Xvfb):
 //   xvfb-run -s "-screen 0 1600x1000x24" ./ui_screenshots OUTPUT_DIR
-// It runs a small study (20 sequences, two 300 s scenarios) first so that
+// It runs a small study (6 sequences, two 120 s scenarios) first so that
 // the results views have something to show.
 #include <QApplication>
 #include <QComboBox>
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   w.scenarioEditor()->selectScenario(0);
   shoot(w, out, "scenarios.png");
 
-  Project p = test::tinyStudyProject(20, 300);
+  Project p = test::tinyStudyProject(6, 120);
   p.study.threads = 2;
   w.document()->edit("screenshot study", [&](Project& q) { q = p; });
   QSignalSpy finished(w.runner(), &StudyRunner::finished);
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   w.runStudy();
   QTest::qWait(1500);
   shoot(w, out, "study-running.png");
-  if (!finished.wait(600000)) return 1;
+  if (finished.isEmpty() && !finished.wait(600000)) return 1;
   w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
   // A mode with two groups shows the colours best.
   auto* modeChoice = w.architectureView()->modeSelector();

@@ -131,7 +131,11 @@ void ParetoChart::rebuild() {
     const double pad = std::max(range.size() * 0.08, std::max(1e-9, std::abs(range.center()) * 0.05));
     axis->setRange(range.lower - pad, range.upper + pad);
   }
-  if (points_.empty())
+  if (!points_.empty())
+    hover_->setText(tr("%1 architecture(s), %2 on the front: hover a point to name it, click to select it")
+                        .arg(points_.size())
+                        .arg(frontPoints.size()));
+  else
     hover_->setText(results_->count() ? tr("No architecture has both metrics yet (the objective is known when the "
                                            "study finishes).")
                                       : tr("Run a study to see the trade-off."));
