@@ -59,17 +59,29 @@ std::string readProjectText(const std::string& path) {
   return text;
 }
 
-}  // namespace
-
-Project parseProject(std::string_view text, const std::string& file) {
+nlohmann::json parseProjectDocument(std::string_view text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw InputError(Diagnostic{file, "line 1, column 1", "the project file is empty",
                                 "save a project from the application, or start from 'tmsarch-cli show'"});
-  return projectFromJson(JsonReader::parseDocument(text, file), file);
+  return JsonReader::parseDocument(text, file);
+}
+
+}  // namespace
+
+Project parseProject(std::string_view text, const std::string& file) {
+  return projectFromJson(parseProjectDocument(text, file), file);
 }
 
 Project loadProject(const std::string& path) {
   return parseProject(readProjectText(path), path);
+}
+
+LoadedProject parseProjectForEditing(std::string_view text, const std::string& file) {
+  return projectFromJsonForEditing(parseProjectDocument(text, file), file);
+}
+
+LoadedProject loadProjectForEditing(const std::string& path) {
+  return parseProjectForEditing(readProjectText(path), path);
 }
 
 void saveProject(const Project& project, const std::string& path) {

@@ -18,6 +18,21 @@ Project projectFromJson(const nlohmann::json& json, const std::string& file);
 Project parseProject(std::string_view text, const std::string& file);
 Project loadProject(const std::string& path);
 
+// A project read for editing (SPEC 11: nothing a user typed is lost): the
+// project as written plus its semantic problems (ProjectValidator: ranges,
+// overlapping modes, ...), so that a project saved with problems can be
+// opened again and fixed. Throws InputError only when the file cannot be read
+// or its structure cannot become a Project (syntax, types, unknown keys or
+// component references). A returned project holds no dangling indices.
+// The CLI and the study use the strict functions above.
+struct LoadedProject {
+  Project project;
+  std::vector<Diagnostic> problems;  // empty when the project is valid
+};
+LoadedProject projectFromJsonForEditing(const nlohmann::json& json, const std::string& file);
+LoadedProject parseProjectForEditing(std::string_view text, const std::string& file);
+LoadedProject loadProjectForEditing(const std::string& path);
+
 nlohmann::json projectToJson(const Project& project);
 // Canonical text: 2-space indentation, keys in schema order, trailing newline.
 // parse(serialize(p)) == p and serialize(parse(serialize(p))) is byte-identical.

@@ -328,11 +328,9 @@ void readPumpPriority(JsonReader& r, const nlohmann::json& root, Project& p) {
   }
 }
 
-}  // namespace
-
-Project projectFromJson(const nlohmann::json& root, const std::string& file) {
-  JsonReader r(file);
-  Project p;
+// Reads the structure of the file into `p`; problems of structure go to `r`.
+// Throws only when the document is not a tmsarch project at all.
+void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   if (!root.is_object()) {
     r.error("", std::string("a project file is a JSON object, not ") + root.type_name(),
             "start the file with { \"format\": \"tmsarch-project\", ... }");
@@ -362,10 +360,50 @@ Project projectFromJson(const nlohmann::json& root, const std::string& file) {
   readScenarios(r, root, p);
   readParameters(r, root, p);
   readStudy(r, root, p);
+}
+
+// Every index a loaded project holds points at something that exists. The
+// reader only leaves placeholders ({-1, -1} edges, empty components) beside a
+// diagnostic, so this holds whenever reading found no problem; checked anyway
+// because an editor indexing with -1 would crash rather than report.
+void checkIndices(JsonReader& r, const Project& p) {
+  const int n = static_cast<int>(p.components.size());
+  for (std::size_t m = 0; m < p.modes.size(); ++m)
+    for (std::size_t e = 0; e < p.modes[m].edges.size(); ++e) {
+      const HeatTransfer& h = p.modes[m].edges[e];
+      if (h.from < 0 || h.from >= n || h.to < 0 || h.to >= n)
+        r.error("/modes/" + std::to_string(m) + "/edges/" + std::to_string(e),
+                "the heat transfer does not join two components of the library",
+                "give \"from\" and \"to\" as ids of /components");
+    }
+}
+
+}  // namespace
+
+Project projectFromJson(const nlohmann::json& root, const std::string& file) {
+  JsonReader r(file);
+  Project p;
+  readProject(r, root, p);
   std::vector<Diagnostic> all = r.diagnostics();
   for (auto& d : ProjectValidator(p, file, &r.diagnostics()).run()) all.push_back(std::move(d));
   if (!all.empty()) throw InputError(std::move(all));
   return p;
+}
+
+LoadedProject projectFromJsonForEditing(const nlohmann::json& root, const std::string& file) {
+  JsonReader r(file);
+  LoadedProject loaded;
+  readProject(r, root, loaded.project);
+  if (r.diagnostics().empty()) checkIndices(r, loaded.project);
+  if (!r.diagnostics().empty()) {
+    // The structure is broken: report it together with what the validator
+    // can still say, as the strict load does, and open nothing.
+    std::vector<Diagnostic> all = r.diagnostics();
+    for (auto& d : ProjectValidator(loaded.project, file, &r.diagnostics()).run()) all.push_back(std::move(d));
+    throw InputError(std::move(all));
+  }
+  loaded.problems = ProjectValidator(loaded.project, file).run();
+  return loaded;
 }
 
 }  // namespace tmsarch

@@ -4,13 +4,17 @@
 // modes that refer to later components.
 #include <QFile>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "UiTestSupport.h"
 #include "components/ComponentLibraryEdits.h"
 #include "document/ProjectDocument.h"
+#include "main/MainWindow.h"
 #include "model/ProjectFile.h"
+#include "modes/ModeEditor.h"
+#include "widgets/DiagnosticList.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;
@@ -97,6 +101,60 @@ class DocumentTest : public QObject {
     QVERIFY_THROWS_EXCEPTION(InputError, doc.load(path));
     QCOMPARE(doc.project().name, std::string("mine"));
     QVERIFY(doc.isModified());
+  }
+
+  // SPEC 11: a project saved with a validation problem opens again through
+  // the function behind File > Open, with the edit intact and the problem
+  // shown, so the user can fix it; the strict loader still refuses it.
+  void projectSavedWithProblemsReopensWithTheEditAndTheProblems() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("overlap.json");
+    MainWindow w;
+    w.setQuietErrors(true);
+    // Mode 2's conditions made equal to mode 1's: the modes contradict.
+    w.document()->edit("conditions", [](Project& p) {
+      p.modes[1].conditions = p.modes[0].conditions;
+      p.modes[1].name = "my edit";
+    });
+    QVERIFY(!w.document()->diagnosticsUnder("/modes/1/conditions").empty());
+    const Project edited = w.document()->project();
+    QVERIFY(w.saveProjectTo(path));
+    QVERIFY_THROWS_EXCEPTION(InputError, loadProject(path.toStdString()));
+
+    MainWindow reopened;
+    reopened.setQuietErrors(true);
+    QVERIFY(reopened.openProject(path));
+    QVERIFY(reopened.document()->project() == edited);
+    QCOMPARE(reopened.document()->project().modes[1].name, std::string("my edit"));
+    QCOMPARE(reopened.document()->filePath(), path);
+    QVERIFY(!reopened.document()->isModified());
+    const auto problems = reopened.document()->diagnosticsUnder("/modes/1/conditions");
+    QCOMPARE(problems.size(), std::size_t{1});
+    QVERIFY2(problems.front().message.find("modes 1 and 2 contradict each other") != std::string::npos,
+             problems.front().format().c_str());
+    QCOMPARE(reopened.document()->diagnostics().size(), w.document()->diagnostics().size());
+    QVERIFY(reopened.statusBar()->currentMessage().contains("problem"));
+    // The mode editor lists the problem under the mode, and it stays there.
+    reopened.modeEditor()->setCurrentMode(1);
+    QCOMPARE(reopened.modeEditor()->problems()->count(), 1);
+    reopened.modeEditor()->setCurrentMode(0);
+    reopened.modeEditor()->setCurrentMode(1);
+    QCOMPARE(reopened.modeEditor()->problems()->count(), 1);
+    // The study refuses to run until the problem is fixed.
+    QVERIFY(!reopened.runStudy());
+
+    // A structurally broken file still fails with its location and changes
+    // nothing.
+    const QString broken = dir.filePath("broken.json");
+    QFile f(broken);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ \"format\": \"tmsarch-project\", ");
+    f.close();
+    QVERIFY(!reopened.openProject(broken));
+    QVERIFY(reopened.statusBar()->currentMessage().contains("line"));
+    QVERIFY(reopened.document()->project() == edited);
+    QCOMPARE(reopened.document()->filePath(), path);
+    QCOMPARE(reopened.document()->diagnostics().size(), w.document()->diagnostics().size());
   }
 
   void validationIsLocatedUnderTheModeThatIsWrong() {

@@ -15,8 +15,11 @@ void ProjectDocument::newProject() {
 }
 
 void ProjectDocument::load(const QString& path) {
-  Project loaded = loadProject(path.toStdString());  // throws before anything changes
-  reset(loaded, path);
+  // Lenient: a project saved with problems opens again, and revalidate()
+  // shows them; only a file whose structure is broken throws, before
+  // anything changes.
+  LoadedProject loaded = loadProjectForEditing(path.toStdString());
+  reset(loaded.project, path);
 }
 
 void ProjectDocument::save(const QString& path) {

@@ -27,8 +27,10 @@ class ProjectDocument : public QObject {
 
   // Starts over with the embedded default project (the paper setup).
   void newProject();
-  // Throw InputError with located diagnostics; the document is unchanged on
-  // failure.
+  // Opens a project even when it has semantic problems (they appear in
+  // diagnostics(), so a project saved with problems can be fixed). Throws
+  // InputError with located diagnostics when the file cannot be read or its
+  // structure is broken; the document is unchanged on failure.
   void load(const QString& path);
   void save(const QString& path);
 
@@ -36,9 +38,9 @@ class ProjectDocument : public QObject {
   // step named `description`; nothing is recorded when the change is a no-op.
   void edit(const QString& description, const std::function<void(Project&)>& change);
 
-  // Every problem that would stop the project from loading again, located by
-  // JSON pointer (a round trip through the project file format, so that the
-  // editor and the loader never disagree).
+  // Every problem that would stop the strict loader (the CLI, the study) from
+  // accepting the project, located by JSON pointer (a round trip through the
+  // project file format, so that the editor and the loader never disagree).
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   // Diagnostics whose location starts with `pointerPrefix` ("/modes/2").
   std::vector<Diagnostic> diagnosticsUnder(const std::string& pointerPrefix) const;

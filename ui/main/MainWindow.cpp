@@ -237,7 +237,13 @@ bool MainWindow::openProject(const QString& path) {
     return false;
   }
   recent_->add(path);
-  statusBar()->showMessage(tr("Opened %1").arg(path), 3000);
+  const std::size_t problems = document_->diagnostics().size();
+  // A project saved with problems opens so that they can be fixed; the
+  // status bar's problem count and tooltip keep showing them.
+  statusBar()->showMessage(
+      problems == 0 ? tr("Opened %1").arg(path)
+                    : tr("Opened %1 with %2 problem(s): fix them before running a study").arg(path).arg(problems),
+      problems == 0 ? 3000 : 10000);
   return true;
 }
 
@@ -251,11 +257,11 @@ bool MainWindow::saveProjectTo(const QString& path) {
   }
   recent_->add(path);
   const std::size_t problems = document_->diagnostics().size();
-  // Saved as typed, so nothing is lost; but the loader refuses a project
-  // with problems, so say so.
+  // Saved as typed, so nothing is lost; the application opens it again, but
+  // the CLI and the study refuse a project with problems, so say so.
   statusBar()->showMessage(
       problems == 0 ? tr("Saved %1").arg(path)
-                    : tr("Saved %1 with %2 problem(s): fix them before opening it again").arg(path).arg(problems),
+                    : tr("Saved %1 with %2 problem(s): fix them before running a study").arg(path).arg(problems),
       problems == 0 ? 3000 : 10000);
   return true;
 }
