@@ -13,3 +13,12 @@ foreach(bad several-problems huge-number not-utf8 deep-nesting)
            COMMAND sh -c "\"$0\" validate \"$1\" 2>&1; test $? -eq 2" $<TARGET_FILE:tmsarch-cli> "${projects}/${bad}.json")
   set_tests_properties(cli_executable_validate_${bad} PROPERTIES PASS_REGULAR_EXPRESSION "error: .*${bad}\\.json:")
 endforeach()
+
+# enumerate -> verify through the executables: the written files are what
+# the verifier accepts, and the summary counts them.
+add_test(NAME cli_executable_enumerate_then_verify
+         COMMAND sh -c "set -e; d=$(mktemp -d); \"$0\" enumerate --sequences 8 --seed 3 --out \"$d\" 2>/dev/null; \
+n=$(ls \"$d\"/architectures | wc -l); grep -q \"\\\"unique\\\": $n\" \"$d\"/summary.json; \
+test $(wc -l < \"$d\"/discovery.csv) -ge 2; \"$0\" verify \"$d\"/architectures/*.json; rm -rf \"$d\""
+                 $<TARGET_FILE:tmsarch-cli>)
+set_tests_properties(cli_executable_enumerate_then_verify PROPERTIES PASS_REGULAR_EXPRESSION "passed")
