@@ -14,8 +14,11 @@ echo "== build (-Wall -Wextra -Werror) and test" >&2
 
 # The sanitizer pass leaves out the Qt layers: Qt's own allocations at exit
 # would drown the project's reports, and the engine is where the arithmetic is.
+# Warnings are not errors here: instrumentation makes GCC report false
+# -Wmaybe-uninitialized in the standard library (std::regex); the build above
+# holds the code to -Werror.
 echo "== AddressSanitizer + UBSan build and test (core and command line)" >&2
-"$root/packaging/build.sh" build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMSARCH_SANITIZE=ON -DTMSARCH_WERROR=ON \
+"$root/packaging/build.sh" build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMSARCH_SANITIZE=ON -DTMSARCH_WERROR=OFF \
   -DTMSARCH_BUILD_UI=OFF -DTMSARCH_BUILD_BENCHMARKS=OFF
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
