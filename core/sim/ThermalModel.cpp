@@ -262,7 +262,10 @@ void ThermalModel::setMode(int plantModeIndex, const HydraulicSolution& hydrauli
 }
 
 double ThermalModel::elementTemperature(const double* y, int e) const {
-  return y[outletCell_[e]];
+  // Before the first mode is entered (the supervisor's initial pick reads
+  // the outputs) no element has an outlet yet: its last cell stands in.
+  const int cell = outletCell_[e] >= 0 ? outletCell_[e] : cellStart_[e] + cellCount_[e] - 1;
+  return y[cell];
 }
 
 double ThermalModel::inflowTemperature(int e, const double* y, const std::vector<double>& nodeT) const {
@@ -464,7 +467,7 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
     out->batteryHeat_W = batteryHeat;
     for (const Device& d : devices_)
       if (d.kind == ComponentKind::Condenser && d.element >= 0) {
-        out->condenserOutlet_C = y[outletCell_[d.element]];
+        out->condenserOutlet_C = elementTemperature(y, d.element);
         break;
       }
   }
