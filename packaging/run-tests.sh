@@ -20,6 +20,8 @@ echo "== build (-Wall -Wextra -Werror) and test" >&2
 echo "== AddressSanitizer + UBSan build and test (core and command line)" >&2
 "$root/packaging/build.sh" build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMSARCH_SANITIZE=ON -DTMSARCH_WERROR=OFF \
   -DTMSARCH_BUILD_UI=OFF -DTMSARCH_BUILD_BENCHMARKS=OFF
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+# The suppression files name the system-library findings they silence and why.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$root/tests/sanitizers/asan.supp
+export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd "$root/build-asan" && ctest --output-on-failure -j"$jobs")

@@ -13,15 +13,20 @@ endif()
 # architecture and scenario, and exit code 2 for bad input.
 if(TARGET tmsarch-cli)
   set(study_out "${CMAKE_CURRENT_BINARY_DIR}/cli-study-out")
+  # A build without the Qt layers (the sanitizer build) writes no PDF.
+  set(study_files "results.json results.csv run.json report.html")
+  if(TARGET tmsarch_report)
+    string(APPEND study_files " report.pdf")
+  endif()
   add_test(NAME cli_study_writes_every_output
            COMMAND sh -c [=[
 rm -rf "$1" && "$0" study --sequences 2 --threads 2 --out "$1" >/dev/null 2>&1 || exit 1
-for f in results.json results.csv run.json report.html report.pdf; do test -s "$1/$f" || { echo "missing $f"; exit 1; }; done
+for f in $2; do test -s "$1/$f" || { echo "missing $f"; exit 1; }; done
 archs=$(ls "$1/architectures" | wc -l)
 test "$archs" -ge 1 || exit 1
 test "$(ls "$1/timeseries" | wc -l)" -eq $((13 * archs)) || { echo "time series count"; exit 1; }
 grep -q '<figure id="fig-pareto">' "$1/report.html" || exit 1
-echo ok]=] $<TARGET_FILE:tmsarch-cli> "${study_out}")
+echo ok]=] $<TARGET_FILE:tmsarch-cli> "${study_out}" "${study_files}")
   set_tests_properties(cli_study_writes_every_output PROPERTIES
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen" PASS_REGULAR_EXPRESSION "^ok" TIMEOUT 120)
   foreach(bad "--threads;0" "--sequences;-3" "--cycle;/nonexistent.csv" "--timeseries;some")
