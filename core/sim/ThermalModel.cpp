@@ -272,13 +272,17 @@ double ThermalModel::inflowTemperature(int e, const double* y, const std::vector
   return flowing_[e] ? nodeT[upstreamNode_[e]] : y[cellStart_[e]];
 }
 
-void ThermalModel::rhs(double t, const double* y, double* ydot, double* quad) const {
+void ThermalModel::mixJunctions(const double* y) const {
   for (std::size_t n = 0; n < nodeT_.size(); ++n) {
     double s = 0;
     for (const auto& [cell, w] : mixing_[n].terms) s += w * y[cell];
     nodeT_[n] = s;
   }
   std::fill(heat_.begin(), heat_.end(), 0.0);
+}
+
+void ThermalModel::rhs(double t, const double* y, double* ydot, double* quad) const {
+  mixJunctions(y);
   double q[kQuadratureCount] = {0, 0, 0, 0};
   const double ambient = scenario_.ambient_C;
   for (std::size_t e = 0; e < plant_.elements.size(); ++e) {
@@ -474,12 +478,7 @@ void ThermalModel::devices(double t, const double* y, const std::vector<double>&
 }
 
 ThermalOutputs ThermalModel::outputs(double t, const double* y) const {
-  for (std::size_t n = 0; n < nodeT_.size(); ++n) {
-    double s = 0;
-    for (const auto& [cell, w] : mixing_[n].terms) s += w * y[cell];
-    nodeT_[n] = s;
-  }
-  std::fill(heat_.begin(), heat_.end(), 0.0);
+  mixJunctions(y);
   double q[kQuadratureCount] = {0, 0, 0, 0};
   ThermalOutputs out;
   devices(t, y, nodeT_, heat_.data(), q, &out);

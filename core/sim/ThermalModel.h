@@ -104,6 +104,9 @@ class ThermalModel {
 
   static DeviceParameters readParameters(const Component& component);
   double inflowTemperature(int element, const double* y, const std::vector<double>& nodeT) const;
+  // Junction temperatures (flow-weighted mix of their inflows) into nodeT_,
+  // and heat_ cleared: the common start of rhs() and outputs().
+  void mixJunctions(const double* y) const;
   void devices(double t, const double* y, const std::vector<double>& nodeT, double* heat, double* quad,
                ThermalOutputs* out) const;
 
