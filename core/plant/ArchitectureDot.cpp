@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "model/ArchitectureFile.h"
+#include "plant/GraphvizLayout.h"
 #include "plant/GraphvizLock.h"
 
 namespace tmsarch {
@@ -117,20 +118,12 @@ std::string architectureToSvg(const Project& project, const Architecture& arch, 
                               const std::string& engine) {
   const std::string dot = architectureToDot(project, arch, view);
   std::lock_guard<std::mutex> lock(graphvizMutex());
-  std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), gvFreeContext);
-  Agraph_t* g = agmemread(dot.c_str());
-  if (!g) throw std::runtime_error("Graphviz could not read the architecture graph");
-  if (gvLayout(gvc.get(), g, engine.c_str()) != 0) {
-    agclose(g);
-    throw std::runtime_error("Graphviz layout \"" + engine + "\" failed");
-  }
+  GraphvizLayout layout(dot, engine);
   char* data = nullptr;
   unsigned int length = 0;
-  const int rc = gvRenderData(gvc.get(), g, "svg", &data, &length);
+  const int rc = gvRenderData(layout.context(), layout.graph(), "svg", &data, &length);
   std::string svg = rc == 0 && data ? std::string(data, length) : std::string();
   if (data) gvFreeRenderData(data);
-  gvFreeLayout(gvc.get(), g);
-  agclose(g);
   if (rc != 0) throw std::runtime_error("Graphviz could not render SVG");
   return svg;
 }

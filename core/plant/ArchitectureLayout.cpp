@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "model/ArchitectureFile.h"
+#include "plant/GraphvizLayout.h"
 #include "plant/GraphvizLock.h"
 #include "plant/NumberedLabel.h"
 
@@ -62,13 +63,8 @@ ArchitectureLayout layoutArchitecture(const Project& project, const Architecture
   ArchitectureLayout out;
 
   std::lock_guard<std::mutex> lock(graphvizMutex());
-  std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), gvFreeContext);
-  Agraph_t* g = agmemread(dot.c_str());
-  if (!g) throw std::runtime_error("Graphviz could not read the architecture graph");
-  if (gvLayout(gvc.get(), g, engine.c_str()) != 0) {
-    agclose(g);
-    throw std::runtime_error("Graphviz layout \"" + engine + "\" failed");
-  }
+  GraphvizLayout layout(dot, engine);
+  Agraph_t* g = layout.graph();
   attach_attrs(g);
 
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -121,8 +117,6 @@ ArchitectureLayout layoutArchitecture(const Project& project, const Architecture
         e.labelPosition = toScene(lp);
       }
     }
-  gvFreeLayout(gvc.get(), g);
-  agclose(g);
   return out;
 }
 

@@ -2,6 +2,7 @@ add_library(tmsarch_plant STATIC
   PlantNetwork.h
   PlantBuilder.h PlantBuilder.cpp
   GraphvizLock.h GraphvizLock.cpp
+  GraphvizLayout.h GraphvizLayout.cpp
   NumberedLabel.h
   ArchitectureDot.h ArchitectureDot.cpp
   ArchitectureLayout.h ArchitectureLayout.cpp
