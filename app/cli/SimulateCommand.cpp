@@ -110,7 +110,7 @@ int simulateCommand(const std::vector<std::string>& args, std::ostream& out, std
     const Scenario& s = *scenarios[i];
     const DriveCycle& cycle = cycles.at(cl.value("--cycle") ? "--cycle" : s.cycle);
     err << "simulate " << (i + 1) << "/" << scenarios.size() << " " << s.name << "\n";
-    const ScenarioResult r = simulateScenario(*project, arch, plant, s, cycle);
+    const ScenarioResult r = simulateScenario(*project, plant, s, cycle);
     if (!r.ok) {
       allOk = false;
       err << "  failed: " << r.error << "\n";

@@ -231,14 +231,13 @@ class ScenarioRun {
 
 }  // namespace
 
-ScenarioResult simulateScenario(const Project& project, const Architecture& arch, const PlantNetwork& plant,
-                                const Scenario& scenario, const DriveCycle& cycle, const CancelFlag* cancel) {
-  return simulateScenario(project, arch, plant, scenario, cycle, cancel, SimulationHooks{});
+ScenarioResult simulateScenario(const Project& project, const PlantNetwork& plant, const Scenario& scenario,
+                                const DriveCycle& cycle, const CancelFlag* cancel) {
+  return simulateScenario(project, plant, scenario, cycle, cancel, SimulationHooks{});
 }
 
-ScenarioResult simulateScenario(const Project& project, const Architecture& /*arch*/, const PlantNetwork& plant,
-                                const Scenario& scenario, const DriveCycle& cycle, const CancelFlag* cancel,
-                                const SimulationHooks& hooks) {
+ScenarioResult simulateScenario(const Project& project, const PlantNetwork& plant, const Scenario& scenario,
+                                const DriveCycle& cycle, const CancelFlag* cancel, const SimulationHooks& hooks) {
   ScenarioResult r;
   r.scenario = scenario.name;
   r.kind = scenario.kind;

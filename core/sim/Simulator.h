@@ -18,10 +18,9 @@ struct SimulationHooks {
 // Contract of the simulation stage (docs/method.md#solver, #test-cases,
 // #metrics). Never throws for a simulation failure: it returns ok = false
 // with the reason.
-ScenarioResult simulateScenario(const Project& project, const Architecture& arch, const PlantNetwork& plant,
-                                const Scenario& scenario, const DriveCycle& cycle, const CancelFlag* cancel = nullptr);
-ScenarioResult simulateScenario(const Project& project, const Architecture& arch, const PlantNetwork& plant,
-                                const Scenario& scenario, const DriveCycle& cycle, const CancelFlag* cancel,
-                                const SimulationHooks& hooks);
+ScenarioResult simulateScenario(const Project& project, const PlantNetwork& plant, const Scenario& scenario,
+                                const DriveCycle& cycle, const CancelFlag* cancel = nullptr);
+ScenarioResult simulateScenario(const Project& project, const PlantNetwork& plant, const Scenario& scenario,
+                                const DriveCycle& cycle, const CancelFlag* cancel, const SimulationHooks& hooks);
 
 }  // namespace tmsarch

@@ -14,9 +14,9 @@ StudyStages defaultStudyStages() {
   s.placeValves = [](const Project& p, Architecture& a) { placeValvesWithFlowCheck(p, a); };
   s.verify = verifyArchitecture;
   s.buildPlant = buildPlant;
-  s.simulate = [](const Project& p, const Architecture& a, const PlantNetwork& plant, const Scenario& sc,
+  s.simulate = [](const Project& p, const Architecture&, const PlantNetwork& plant, const Scenario& sc,
                   const DriveCycle& cycle,
-                  const CancelFlag* cancel) { return simulateScenario(p, a, plant, sc, cycle, cancel); };
+                  const CancelFlag* cancel) { return simulateScenario(p, plant, sc, cycle, cancel); };
   s.loadCycle = loadCycleSource;
   return s;
 }

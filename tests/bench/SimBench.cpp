@@ -37,7 +37,7 @@ void AllDefaultScenarios(benchmark::State& state) {
   double simulated = 0, rhs = 0, steps = 0;
   for (auto _ : state) {
     for (const Scenario& sc : s.project.scenarios) {
-      const ScenarioResult r = simulateScenario(s.project, s.arch, s.plant, sc, defaultDriveCycle());
+      const ScenarioResult r = simulateScenario(s.project, s.plant, sc, defaultDriveCycle());
       if (!r.ok) state.SkipWithError(r.error.c_str());
       simulated += sc.duration_s;
       rhs += static_cast<double>(r.rhsEvaluations);
@@ -62,7 +62,7 @@ void AllDefaultScenariosLooseTolerance(benchmark::State& state) {
   double simulated = 0, rhs = 0, steps = 0;
   for (auto _ : state) {
     for (const Scenario& sc : project.scenarios) {
-      const ScenarioResult r = simulateScenario(project, s.arch, s.plant, sc, defaultDriveCycle());
+      const ScenarioResult r = simulateScenario(project, s.plant, sc, defaultDriveCycle());
       if (!r.ok) state.SkipWithError(r.error.c_str());
       simulated += sc.duration_s;
       rhs += static_cast<double>(r.rhsEvaluations);
@@ -91,7 +91,7 @@ void DynamicWinter(benchmark::State& state) {
   const Setup& s = setup();
   const Scenario& sc = *s.project.findScenario("dynamic-winter");
   for (auto _ : state) {
-    const ScenarioResult r = simulateScenario(s.project, s.arch, s.plant, sc, defaultDriveCycle());
+    const ScenarioResult r = simulateScenario(s.project, s.plant, sc, defaultDriveCycle());
     benchmark::DoNotOptimize(r.energy_kWh);
   }
 }

@@ -105,7 +105,7 @@ TEST(ChargingScenario, ChargesToTheEndStateOfChargeAndConservesEnergy) {
   s.duration_s = 3000;
   s.ambient_C = 0;
   s.cabin0_C = s.battery0_C = s.drivetrain0_C = 0;
-  const ScenarioResult r = simulateScenario(project, arch, plant, s, defaultDriveCycle());
+  const ScenarioResult r = simulateScenario(project, plant, s, defaultDriveCycle());
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_NEAR(r.finalSoc, 0.8, 2e-3);
   const auto soc = r.series.values(Signal::BatterySoc);
@@ -123,7 +123,7 @@ TEST(ChargingScenario, ChargesToTheEndStateOfChargeAndConservesEnergy) {
   // A smaller pack charges faster: capacity matters.
   Project small = project;
   small.components[small.componentIndex("BAT")].params["capacity_kWh"] = 65.5;
-  const ScenarioResult half = simulateScenario(small, arch, plant, s, defaultDriveCycle());
+  const ScenarioResult half = simulateScenario(small, plant, s, defaultDriveCycle());
   ASSERT_TRUE(half.ok) << half.error;
   const auto socHalf = half.series.values(Signal::BatterySoc);
   EXPECT_GT(socHalf[600], soc[600] + 0.05);

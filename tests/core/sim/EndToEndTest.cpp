@@ -77,7 +77,7 @@ TEST_P(EnumeratedArchitecture, EveryDefaultScenarioIsPhysical) {
   const Project& project = defaultProject();
   const Built b = architectureOf(project, GetParam());
   for (const Scenario& s : project.scenarios) {
-    const ScenarioResult r = simulateScenario(project, b.arch, b.plant, s, defaultDriveCycle());
+    const ScenarioResult r = simulateScenario(project, b.plant, s, defaultDriveCycle());
     ASSERT_TRUE(r.ok) << s.name << ": " << r.error;
     EXPECT_LT(r.energyBalanceResidual, 1e-3) << s.name;
     EXPECT_LT(r.auditResidual, 1e-3) << s.name;
@@ -104,8 +104,8 @@ TEST_P(EnumeratedArchitecture, WeakerPumpsNeverHeatBetter) {
   const Built b = architectureOf(project, GetParam());
   for (const char* name : {"fixed-mode-1", "fixed-mode-5", "fixed-mode-6"}) {
     const Scenario& s = *project.findScenario(name);
-    const ScenarioResult full = simulateScenario(project, b.arch, b.plant, s, defaultDriveCycle());
-    const ScenarioResult half = simulateScenario(weak, b.arch, b.plant, s, defaultDriveCycle());
+    const ScenarioResult full = simulateScenario(project, b.plant, s, defaultDriveCycle());
+    const ScenarioResult half = simulateScenario(weak, b.plant, s, defaultDriveCycle());
     ASSERT_TRUE(full.ok && half.ok) << name << ": " << full.error << half.error;
     if (std::string(name) != "fixed-mode-1") {
       EXPECT_LE(half.deltaT_cabin_K, full.deltaT_cabin_K + 0.02) << name;
@@ -127,10 +127,10 @@ TEST(EnergyAudit, SeesAHeatFlowDroppedFromTheModel) {
   const Scenario& s = *project.findScenario("fixed-mode-1");
   SimulationHooks hooks;
   hooks.dropLineLoss = true;
-  const ScenarioResult r = simulateScenario(project, b.arch, b.plant, s, defaultDriveCycle(), nullptr, hooks);
+  const ScenarioResult r = simulateScenario(project, b.plant, s, defaultDriveCycle(), nullptr, hooks);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_GT(r.auditResidual, 1e-3);
-  const ScenarioResult clean = simulateScenario(project, b.arch, b.plant, s, defaultDriveCycle());
+  const ScenarioResult clean = simulateScenario(project, b.plant, s, defaultDriveCycle());
   EXPECT_LT(clean.auditResidual, 1e-3);
   EXPECT_GT(r.auditResidual, 5 * clean.auditResidual);
 }
@@ -147,7 +147,7 @@ TEST(DefaultStudyArchitectures, DynamicWinterTestOnEveryOne) {
   for (Architecture& arch : found.architectures) {
     placeValves(project, arch);
     const PlantNetwork plant = buildPlant(project, arch);
-    const ScenarioResult r = simulateScenario(project, arch, plant, dynamic, defaultDriveCycle());
+    const ScenarioResult r = simulateScenario(project, plant, dynamic, defaultDriveCycle());
     ASSERT_TRUE(r.ok) << arch.id << ": " << r.error;
     ASSERT_TRUE(r.tHeat_s.has_value()) << arch.id;
     EXPECT_LT(r.energyBalanceResidual, 1e-3) << arch.id;

@@ -22,7 +22,7 @@ class HandPlantSimulation : public ::testing::Test {
   static ScenarioResult run(const std::string& name, const CancelFlag* cancel = nullptr) {
     const Scenario* s = project->findScenario(name);
     EXPECT_NE(s, nullptr) << name;
-    return simulateScenario(*project, Architecture{}, *plant, *s, defaultDriveCycle(), cancel);
+    return simulateScenario(*project, *plant, *s, defaultDriveCycle(), cancel);
   }
   static inline Project* project = nullptr;
   static inline PlantNetwork* plant = nullptr;
