@@ -4,7 +4,7 @@ add_library(tmsarch_study STATIC
   ParallelFor.h ParallelFor.cpp
   SimulationBackend.h LocalSimulationBackend.cpp
   Study.h Study.cpp
-  StudyStages.h DefaultStudyStages.cpp
+  StudyStages.h StudyStages.cpp
   StudyMetrics.h StudyMetrics.cpp
   ScenarioResultCodec.h ScenarioResultCodec.cpp
   StudyJournal.h StudyJournal.cpp

@@ -450,4 +450,9 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   return study;
 }
 
+StudyResult runStudy(const Project& project, const StudyOptions& options, const StudyCallbacks& callbacks,
+                     const CancelFlag* cancel) {
+  return runStudyWith(defaultStudyStages(), project, options, callbacks, cancel);
+}
+
 }  // namespace tmsarch

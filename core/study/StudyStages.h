@@ -36,7 +36,7 @@ struct StudyStages {
   std::function<DriveCycle(const std::string&)> loadCycle;
 };
 
-// The real stages (DefaultStudyStages.cpp).
+// The real stages.
 StudyStages defaultStudyStages();
 
 StudyResult runStudyWith(const StudyStages& stages, const Project& project, const StudyOptions& options,

@@ -4,11 +4,10 @@
 #include <exception>
 
 #include "model/Diagnostic.h"
-#include "study/PipelineStages.h"
 
 namespace tmsarch::ui {
 
-StudyRunner::StudyRunner(QObject* parent) : QObject(parent), stages_(pipelineStages()) {
+StudyRunner::StudyRunner(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<const tmsarch::ArchitectureResult>>();
   qRegisterMetaType<std::shared_ptr<const tmsarch::StudyResult>>();
 }
@@ -35,7 +34,7 @@ bool StudyRunner::start(const Project& project, const StudyOptions& options) {
   }
   emit started();
   // Everything the worker touches is its own copy or thread-safe.
-  worker_ = std::thread([this, run, project, options, stages = stages_] {
+  worker_ = std::thread([this, run, project, options] {
     StudyCallbacks callbacks;
     callbacks.progress = [this, run](const ProgressReport& r) { reportProgress(run, r); };
     callbacks.architectureDone = [this, run](const ArchitectureResult& r) {
@@ -50,7 +49,7 @@ bool StudyRunner::start(const Project& project, const StudyOptions& options) {
     std::shared_ptr<const StudyResult> result;
     QString error;
     try {
-      result = std::make_shared<const StudyResult>(runStudyWith(stages, project, options, callbacks, &cancel_));
+      result = std::make_shared<const StudyResult>(runStudy(project, options, callbacks, &cancel_));
     } catch (const InputError& e) {
       error = QString::fromStdString(formatDiagnostics(e.diagnostics()));
     } catch (const std::exception& e) {

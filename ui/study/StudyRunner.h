@@ -10,11 +10,10 @@
 
 #include "model/Progress.h"
 #include "study/Study.h"
-#include "study/StudyStages.h"
 
 namespace tmsarch::ui {
 
-// Runs the study pipeline (runStudyWith) on a worker thread over an
+// Runs the study pipeline (runStudy) on a worker thread over an
 // immutable copy of the project, and delivers its progress, each finished
 // architecture and the final result as queued signals on the thread that
 // owns the runner. Progress reports are coalesced: however fast the stages
@@ -24,9 +23,6 @@ class StudyRunner : public QObject {
  public:
   explicit StudyRunner(QObject* parent = nullptr);
   ~StudyRunner() override;  // cancels a running study and waits for it
-
-  // The stages to run; the real pipeline unless a test substitutes others.
-  void setStages(StudyStages stages) { stages_ = std::move(stages); }
 
   // False when a study is already running.
   bool start(const Project& project, const StudyOptions& options = {});
@@ -45,7 +41,6 @@ class StudyRunner : public QObject {
   void flushProgress(int run);
   void joinWorker();
 
-  StudyStages stages_;
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;

@@ -16,7 +16,6 @@ class StudySettingsForm : public QWidget {
   Q_OBJECT
  public:
   explicit StudySettingsForm(ProjectDocument* document, QWidget* parent = nullptr);
-  QSpinBox* sequencesEdit() const { return sequences_; }
 
  private:
   void refresh();

@@ -1,8 +1,9 @@
+#include "study/StudyStages.h"
+
 #include "hydraulics/FlowCheckedValves.h"
 #include "plant/PlantBuilder.h"
 #include "sim/Simulator.h"
 #include "sim/StandardCycles.h"
-#include "study/StudyStages.h"
 
 namespace tmsarch {
 
@@ -14,18 +15,13 @@ StudyStages defaultStudyStages() {
   s.placeValves = [](const Project& p, Architecture& a) { placeValvesWithFlowCheck(p, a); };
   s.verify = verifyArchitecture;
   s.buildPlant = buildPlant;
+  // The simulation needs only the plant; the architecture is there for the
+  // stages tests substitute, which fail or count by architecture.
   s.simulate = [](const Project& p, const Architecture&, const PlantNetwork& plant, const Scenario& sc,
                   const DriveCycle& cycle,
                   const CancelFlag* cancel) { return simulateScenario(p, plant, sc, cycle, cancel); };
   s.loadCycle = loadCycleSource;
   return s;
-}
-
-// Lives beside the real stages so that programs using only runStudyWith
-// (the pipeline tests) do not need them at link time.
-StudyResult runStudy(const Project& project, const StudyOptions& options, const StudyCallbacks& callbacks,
-                     const CancelFlag* cancel) {
-  return runStudyWith(defaultStudyStages(), project, options, callbacks, cancel);
 }
 
 }  // namespace tmsarch
