@@ -36,7 +36,6 @@ class ComponentLibraryEditor : public QWidget {
   QAction* removeComponentAction() const { return remove_; }
   QCheckBox* pumpCheck() const { return hasPump_; }
   QLineEdit* idEdit() const { return id_; }
-  QTableWidget* parameterTable() const { return params_; }
   QDoubleSpinBox* pumpHead() const { return head_; }
   InputNote* note() const { return note_; }
 

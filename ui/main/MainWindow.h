@@ -62,7 +62,6 @@ class MainWindow : public QMainWindow {
   // they are equal). False, with the reason shown, when the directory is
   // incomplete, of a newer format or inconsistent; nothing changes then.
   bool openStudyResults(const QString& dir);
-  QString resultsDirectory() const { return resultsSource_; }  // empty unless read from a directory
 
   bool runStudy();  // false when the project has problems or a study runs
   void cancelStudy();
@@ -84,7 +83,6 @@ class MainWindow : public QMainWindow {
   ComponentLibraryEditor* componentEditor() const { return components_; }
   ScenarioEditor* scenarioEditor() const { return scenarios_; }
   StudyProgressPanel* progressPanel() const { return progress_; }
-  StudySettingsForm* studySettings() const { return settings_; }
   ArchitectureTablePanel* architectureTable() const { return table_; }
   ArchitectureViewPanel* architectureView() const { return view_; }
   ParetoChart* paretoChart() const { return pareto_; }
@@ -101,16 +99,10 @@ class MainWindow : public QMainWindow {
   // Takes the user to the editor, and the row, a problem is about.
   void goToProblem(const ProblemTarget& target);
   QAction* runAction() const { return run_; }
-  QAction* cancelAction() const { return cancel_; }
-  QAction* undoAction() const { return undo_; }
-  QAction* redoAction() const { return redo_; }
   QAction* exportAction() const { return export_; }
   QAction* exportArchitectureAction() const { return exportArchitecture_; }
   QAction* copySvgAction() const { return copySvg_; }
   QAction* copyPngAction() const { return copyPng_; }
-  QAction* openResultsAction() const { return openResults_; }
-  QAction* saveAsAction() const { return saveAs_; }
-  QAction* guideAction() const { return guide_; }
 
   enum Tab { ModesTab, ComponentsTab, ScenariosTab, StudyTab, ResultsTab };
 

@@ -21,7 +21,6 @@ class ModeConditionsForm : public QWidget {
   explicit ModeConditionsForm(QWidget* parent = nullptr);
   void setMode(const Mode* mode);  // nullptr disables the form; never emits
   QLineEdit* nameEdit() const { return name_; }
-  QSpinBox* numberEdit() const { return number_; }
 
  signals:
   void modeEdited(const tmsarch::Mode& mode, const QString& what);

@@ -33,7 +33,6 @@ class ModeEditor : public QWidget {
   QAction* addModeAction() const { return add_; }
   QAction* duplicateModeAction() const { return duplicate_; }
   QAction* removeModeAction() const { return remove_; }
-  QAction* deleteTransferAction() const { return deleteTransfer_; }
 
  signals:
   void statusMessage(const QString& message);

@@ -26,7 +26,6 @@ class ScenarioEditor : public QWidget {
   DriveCyclePreview* preview() const { return preview_; }
   DiagnosticList* cycleProblems() const { return cycleProblems_; }
   InputNote* note() const { return note_; }
-  int selectedScenario() const { return selected_; }
   void selectScenario(int scenario);
 
   // Loads `path` as a drive cycle and, when it is valid, makes it the cycle

@@ -16,8 +16,6 @@ class BandEdit : public QWidget {
   explicit BandEdit(QWidget* parent = nullptr);
   Band band() const;
   void setBand(const Band& band);  // does not emit bandEdited
-  QLineEdit* lowEdit() const { return lo_; }
-  QLineEdit* highEdit() const { return hi_; }
 
  signals:
   void bandEdited(const tmsarch::Band& band);
