@@ -9,6 +9,7 @@ add_library(tmsarch_study STATIC
   ScenarioResultCodec.h ScenarioResultCodec.cpp
   StudyJournal.h StudyJournal.cpp
   CoverageFigures.h CoverageFigures.cpp
+  CoverageTables.h CoverageTables.cpp
   ResultsFiles.h ResultsFiles.cpp
   DirectoryLock.h DirectoryLock.cpp
   StudyDirectory.h StudyDirectory.cpp

@@ -8,7 +8,6 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "enumerate/Coverage.h"
-#include "study/ReportDocument.h"
 #include "study/Study.h"
 
 namespace tmsarch {
@@ -26,9 +25,5 @@ std::map<int, std::int64_t> studyComplexityDistribution(const StudyResult& study
 nlohmann::json coverageJson(const std::optional<CoverageEstimate>& estimate);
 // [{"complexity_factor": f, "architectures": n}, ...] in increasing factor.
 nlohmann::json complexityDistributionJson(const std::map<int, std::int64_t>& distribution);
-
-// One sentence for the report: found, estimated reachable, interval, share.
-std::string coverageSentence(const std::optional<CoverageEstimate>& estimate);
-ReportTable complexityDistributionTable(const std::map<int, std::int64_t>& distribution);
 
 }  // namespace tmsarch

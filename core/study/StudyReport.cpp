@@ -8,6 +8,7 @@
 #include "model/ModeAnalysis.h"
 #include "model/ProjectSchema.h"
 #include "study/CoverageFigures.h"
+#include "study/CoverageTables.h"
 #include "study/ExplanationReport.h"
 #include "study/FixedDecimals.h"
 #include "study/FrontExplanation.h"
