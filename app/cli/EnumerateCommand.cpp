@@ -9,20 +9,17 @@
 #include <ostream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "CommandLine.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
 #include "ReasonTally.h"
 #include "SamplingOptions.h"
-#include "enumerate/Coverage.h"
 #include "enumerate/Enumerator.h"
 #include "hydraulics/FlowCheckedValves.h"
 #include "model/ArchitectureFile.h"
 #include "model/AtomicFile.h"
 #include "model/Diagnostic.h"
-#include "study/CoverageFigures.h"
+#include "study/EnumerationFiles.h"
 #include "study/StudyDirectory.h"
 
 namespace tmsarch::cli {
@@ -172,7 +169,8 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
   }
 
   std::size_t written = 0;
-  ReasonTally rejected;  // architectures whose starved flow no valve restores
+  std::vector<int> writtenFactors;  // complexity factor of each architecture written
+  ReasonTally rejected;             // architectures whose starved flow no valve restores
   try {
     const std::size_t total = result.architectures.size();
     err << "place valves and write: 0/" << total << " architectures, " << secondsSinceStart() << " s\n";
@@ -189,6 +187,7 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
         placeValvesWithFlowCheck(*project, arch);
         saveArchitecture(*project, arch, (dir / "architectures" / (arch.id + ".json")).string());
         ++written;
+        writtenFactors.push_back(arch.complexity.factor);
       } catch (const FlowStarvationError& e) {
         rejected.add(e.what(), arch.id);
       }
@@ -209,29 +208,15 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
       err << "tmsarch-cli enumerate: cancelled; nothing was written\n";
       return kExitInterrupted;
     }
-    std::string csv = "explored,unique\n";
-    for (const auto& p : result.discovery) csv += std::to_string(p.explored) + "," + std::to_string(p.unique) + "\n";
-    writeFileAtomically((dir / "discovery.csv").string(), csv);
-    nlohmann::json summary;
-    summary["sequences"] = result.sequencesExplored;
-    summary["states"] = result.statesExplored;
-    summary["unique"] = written;
-    summary["unique_found"] = result.architectures.size();
-    summary["elapsed_s"] = result.elapsed_s;
-    summary["command_elapsed_s"] = secondsSinceStart();
-    summary["rejected"] = rejected.total();
-    summary["completed"] = result.completed && placed == result.architectures.size();
-    summary["time_limit_reached"] = timedOut.load();
-    summary["policy"] = o.exhaustive ? "exhaustive" : std::string(policyName(o.policy));
-    summary["seed"] = o.seed;
-    // Beside the discovery curve: how much of the reachable space the sample
-    // has seen, and the complexity of what it found (docs/method.md#enumeration).
-    summary["coverage"] = coverageJson(
-        o.exhaustive ? std::nullopt : std::optional(chao1Estimate(result.timesFound, result.sequencesExplored)));
-    std::vector<int> factors;
-    for (std::size_t i = 0; i < written; ++i) factors.push_back(result.architectures[i].complexity.factor);
-    summary["complexity_distribution"] = complexityDistributionJson(complexityDistribution(factors));
-    writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+    EnumerationRun run;
+    run.writtenComplexityFactors = std::move(writtenFactors);
+    run.rejected = static_cast<std::int64_t>(rejected.total());
+    run.commandElapsed_s = secondsSinceStart();
+    run.timeLimitReached = timedOut.load();
+    run.exhaustive = o.exhaustive;
+    run.policy = o.policy;
+    run.seed = o.seed;
+    writeEnumerationFiles(dir, result, run);
     folder->commit();
   } catch (const InputError& e) {
     stopWatchdog();

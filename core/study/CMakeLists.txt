@@ -10,6 +10,7 @@ add_library(tmsarch_study STATIC
   StudyJournal.h StudyJournal.cpp
   CoverageFigures.h CoverageFigures.cpp
   CoverageTables.h CoverageTables.cpp
+  EnumerationFiles.h EnumerationFiles.cpp
   ResultsFiles.h ResultsFiles.cpp
   DirectoryLock.h DirectoryLock.cpp
   StudyDirectory.h StudyDirectory.cpp

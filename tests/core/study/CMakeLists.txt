@@ -2,7 +2,7 @@ tmsarch_add_gtest(test_study
   SOURCES ParetoTest.cpp ObjectiveTest.cpp StudyPipelineTest.cpp SvgChartTest.cpp ResultsFilesTest.cpp
           StudyReportTest.cpp StudyDirectoryTest.cpp StudyDirectoryReaderTest.cpp SankeyChartTest.cpp
           ModeSequencesTest.cpp ExplanationReportTest.cpp DecisionTreeTest.cpp ConfusionTest.cpp ArchitectureFeaturesTest.cpp
-          FrontExplanationTest.cpp FrontExplanationReportTest.cpp ScenarioResultCodecTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
+          FrontExplanationTest.cpp FrontExplanationReportTest.cpp ScenarioResultCodecTest.cpp EnumerationFilesTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
   LIBS tmsarch_study)
 
 # The pipeline on the real stages (needs every stage library).
