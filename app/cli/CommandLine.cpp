@@ -158,18 +158,20 @@ void CommandLine::epilog(const std::string& text) {
   epilog_ = text;
 }
 
+void printDiagnostics(const InputError& e, std::ostream& err) {
+  constexpr std::size_t kShown = 200;
+  const auto& ds = e.diagnostics();
+  for (std::size_t i = 0; i < ds.size() && i < kShown; ++i) err << "error: " << ds[i].format() << "\n";
+  if (ds.size() > kShown) err << "... and " << ds.size() - kShown << " more\n";
+}
+
 std::optional<Project> loadProjectOrDefault(const std::string& path, std::ostream& err) {
   try {
     if (path.empty()) return defaultProject();
     return loadProject(path);
   } catch (const InputError& e) {
-    // A hostile or badly broken file can hold thousands of problems; the
-    // first ones are what a user fixes first.
-    constexpr std::size_t kShown = 200;
-    const auto& ds = e.diagnostics();
-    for (std::size_t i = 0; i < ds.size() && i < kShown; ++i) err << "error: " << ds[i].format() << "\n";
-    if (ds.size() > kShown) err << "... and " << ds.size() - kShown << " more\n";
-    if (ds.size() > 1) err << ds.size() << " problems\n";
+    printDiagnostics(e, err);
+    if (e.diagnostics().size() > 1) err << e.diagnostics().size() << " problems\n";
     return std::nullopt;
   }
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/Diagnostic.h"
 #include "model/Project.h"
 
 namespace tmsarch::cli {
@@ -52,6 +53,12 @@ class CommandLine {
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
 };
+
+// The one way a subcommand reports unusable input: each diagnostic as
+// "error: file:place: message (fix: ...)" on err, the first 200 of them (a
+// hostile or badly broken file can hold thousands; the first ones are what a
+// user fixes first).
+void printDiagnostics(const InputError& e, std::ostream& err);
 
 // Loads PROJECT, or the embedded default project when path is empty. On bad
 // input prints every located diagnostic on err and returns nullopt.

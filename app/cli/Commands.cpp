@@ -4,6 +4,7 @@
 #include <new>
 #include <ostream>
 
+#include "CommandLine.h"
 #include "model/Diagnostic.h"
 
 namespace tmsarch::cli {
@@ -52,7 +53,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     try {
       return c.run(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
     } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+      printDiagnostics(e, err);
       return kExitBadInput;
     } catch (const std::bad_alloc&) {
       err << "tmsarch-cli " << c.name

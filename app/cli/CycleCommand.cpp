@@ -27,7 +27,7 @@ int cycleCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     cycle = cl.positional().empty() ? defaultDriveCycle()
                                     : loadCycleSource(resolveScenarioCyclePath(cl.positional()[0], ""));
   } catch (const InputError& e) {
-    err << formatDiagnostics(e.diagnostics()) << "\n";
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   const DriveCycleStats s = cycleStats(cycle);

@@ -101,7 +101,7 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
   try {
     folder.emplace(*cl.value("--out"));
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   const std::filesystem::path dir = folder->staging();
@@ -159,7 +159,7 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
     result = enumerateArchitectures(*project, o, progress, &stop);
   } catch (const InputError& e) {
     stopWatchdog();
-    err << formatDiagnostics(e.diagnostics());
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   if (interrupt.interrupted()) {
@@ -220,7 +220,7 @@ int enumerateCommand(const std::vector<std::string>& args, std::ostream& out, st
     folder->commit();
   } catch (const InputError& e) {
     stopWatchdog();
-    for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+    printDiagnostics(e, err);
     err << "tmsarch-cli enumerate: " << folder->target() << " was not written\n";
     return kExitBadInput;
   }

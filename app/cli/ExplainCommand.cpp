@@ -83,7 +83,7 @@ int explainCommand(const std::vector<std::string>& args, std::ostream& out, std:
     e = explainFront(loaded.project, loaded.study, options, set);
     if (auto json = cl.value("--json")) writeFileAtomically(*json, frontExplanationToJson(e).dump(2) + "\n");
   } catch (const InputError& ex) {
-    for (const auto& d : ex.diagnostics()) err << "error: " << d.format() << "\n";
+    printDiagnostics(ex, err);
     return kExitBadInput;
   }
   out << shareSentence(e) << "\n";

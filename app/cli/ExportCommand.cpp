@@ -99,8 +99,7 @@ int exportCommand(const std::vector<std::string>& args, std::ostream& out, std::
     try {
       archs.push_back(loadArchitecture(*project, file));
     } catch (const InputError& e) {
-      const std::string text = formatDiagnostics(e.diagnostics());
-      err << text << (text.empty() || text.back() != '\n' ? "\n" : "");
+      printDiagnostics(e, err);
       badInput = true;
       continue;
     }

@@ -79,7 +79,7 @@ int scenariosCommand(const std::vector<std::string>& args, std::ostream& out, st
       suite.insert(suite.end(), part.begin(), part.end());
     }
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   Project merged = cl.has("--replace") ? *project : withScenarios(*project, suite);
@@ -95,7 +95,7 @@ int scenariosCommand(const std::vector<std::string>& args, std::ostream& out, st
     try {
       saveProject(merged, *file);
     } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+      printDiagnostics(e, err);
       return kExitBadInput;
     }
     err << *file << ": " << suite.size() << " generated scenarios, " << merged.scenarios.size() << " in all\n";

@@ -92,7 +92,7 @@ int simulateCommand(const std::vector<std::string>& args, std::ostream& out, std
       if (!cl.value("--cycle") && !cycles.count(s->cycle))
         cycles[s->cycle] = loadCycleSource(resolveScenarioCyclePath(s->cycle, projectDir));
   } catch (const InputError& e) {
-    err << formatDiagnostics(e.diagnostics()) << "\n";
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   std::error_code ec;

@@ -78,10 +78,6 @@ std::string utcNow() {
   return buffer;
 }
 
-void printDiagnostics(const InputError& e, std::ostream& err) {
-  for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
-}
-
 // A failed write names the file inside the hidden staging folder; the user
 // knows the folder by the name they gave.
 InputError underTarget(const InputError& e, const StudyDirectory& dir) {

@@ -33,7 +33,7 @@ int validateCommand(const std::vector<std::string>& args, std::ostream& out, std
   try {
     checkScenarioCycles(*project, path.empty() ? "" : std::filesystem::path(path).parent_path().string());
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) err << "error: " << d.format() << "\n";
+    printDiagnostics(e, err);
     return kExitBadInput;
   }
   if (!cl.has("--quiet"))

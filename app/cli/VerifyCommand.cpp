@@ -37,8 +37,7 @@ int verifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
     try {
       arch = loadArchitecture(*project, file);
     } catch (const InputError& e) {
-      const std::string text = formatDiagnostics(e.diagnostics());
-      err << text << (text.empty() || text.back() != '\n' ? "\n" : "");
+      printDiagnostics(e, err);
       badInput = true;
       continue;
     }
