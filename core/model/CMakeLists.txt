@@ -15,6 +15,7 @@ add_library(tmsarch_model STATIC
   Scenario.h
   SimulationParameters.h
   StudySettings.h StudySettings.cpp
+  Uncertainty.h
   Architecture.h
   ArchitectureFile.h ArchitectureFile.cpp
   AtomicFile.h AtomicFile.cpp

@@ -8,6 +8,7 @@
 #include "model/Scenario.h"
 #include "model/SimulationParameters.h"
 #include "model/StudySettings.h"
+#include "model/Uncertainty.h"
 
 namespace tmsarch {
 
@@ -26,6 +27,7 @@ struct Project {
   std::vector<Scenario> scenarios;
   SimulationParameters parameters;
   StudySettings study;
+  UncertaintySettings uncertainty;  // the robust front (docs/method.md#robust-front)
 
   int componentIndex(std::string_view id) const;  // -1 when unknown
   int modeIndex(int modeNumber) const;            // -1 when unknown

@@ -318,6 +318,18 @@ void readStudy(JsonReader& r, const nlohmann::json& root, Project& p) {
   if (auto v = readInt(r, *sj, ptr, "screen", false)) s.screen = *v;
 }
 
+void readUncertainty(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* uj = r.object(root, "", "uncertainty", false);
+  if (!uj) return;
+  const std::string ptr = "/uncertainty";
+  auto& u = p.uncertainty;
+  r.checkKeys(*uj, ptr, {"samples", "seed", "spreads"});
+  if (auto v = readInt(r, *uj, ptr, "samples", false)) u.samples = *v;
+  if (auto v = r.unsignedInteger(*uj, ptr, "seed", false)) u.seed = *v;
+  if (const auto* o = r.object(*uj, ptr, "spreads", false))
+    readFields(r, *o, ptr + "/spreads", kSpreadFields, u.spreads);
+}
+
 void readPumpPriority(JsonReader& r, const nlohmann::json& root, Project& p) {
   const auto* arr = r.array(root, "", "pump_priority", false);
   if (!arr) return;
@@ -343,7 +355,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   }
   r.checkKeys(root, "",
               {"format", "schema_version", "name", "description", "components", "pump_priority", "modes", "scenarios",
-               "parameters", "study"});
+               "parameters", "study", "uncertainty"});
   auto format = r.string(root, "", "format", true);
   if (format && *format != kFormat) {
     r.error("/format", "not a tmsarch project (format \"" + JsonReader::printable(*format) + "\")",
@@ -365,6 +377,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   readScenarios(r, root, p);
   readParameters(r, root, p);
   readStudy(r, root, p);
+  readUncertainty(r, root, p);
 }
 
 // Every index a loaded project holds points at something that exists. The

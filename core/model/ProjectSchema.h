@@ -12,6 +12,7 @@
 #include "model/Scenario.h"
 #include "model/SimulationParameters.h"
 #include "model/StudySettings.h"
+#include "model/Uncertainty.h"
 
 namespace tmsarch::schema {
 
@@ -145,6 +146,17 @@ inline constexpr Field<Scenario> kScenarioFields[] = {
 inline constexpr Field<StudySettings> kStudyFields[] = {
     {"time_limit_s", &StudySettings::timeLimit_s, 0, 1e7},
 };
+
+// Relative spreads of the robust front (docs/method.md#robust-front); a
+// spread must lie in [0, 1) so that every perturbed value stays positive.
+inline constexpr Field<ParameterSpreads> kSpreadFields[] = {
+    {"ua", &ParameterSpreads::ua, 0, 1},
+    {"mass", &ParameterSpreads::mass, 0, 1},
+    {"heat_capacity", &ParameterSpreads::heat_capacity, 0, 1},
+    {"pump_head", &ParameterSpreads::pump_head, 0, 1},
+    {"heat_pump_efficiency", &ParameterSpreads::heat_pump_efficiency, 0, 1},
+};
+inline constexpr int kMaxUncertaintySamples = 100000;
 
 // Mode condition bands (degC).
 inline constexpr double kBandMin_C = -273.15;

@@ -83,6 +83,7 @@ std::vector<Diagnostic> ProjectValidator::run() {
   checkScenarios();
   checkParameters();
   checkStudy();
+  checkUncertainty();
   return std::move(out_);
 }
 
@@ -514,6 +515,29 @@ void ProjectValidator::checkStudy() {
            "keep between 1 and " + std::to_string(kMaxSequences) +
                " architectures for the full scenario suite, or 0 for no screening");
   for (const auto& f : kStudyFields) checkRange(ptr, f.key, s.*f.member, f.min, f.max);
+}
+
+// A spread is a relative half-width: at 1 or more a perturbed value could
+// reach zero or change sign (docs/method.md#robust-front).
+void ProjectValidator::checkUncertainty() {
+  const auto& u = project_.uncertainty;
+  const std::string ptr = "/uncertainty";
+  if (u.samples < 0 || u.samples > kMaxUncertaintySamples)
+    report(ptr + "/samples", "\"samples\" = " + std::to_string(u.samples) + " is out of range",
+           "draw between 1 and " + std::to_string(kMaxUncertaintySamples) +
+               " parameter samples for the robust front, or 0 for none");
+  for (const auto& f : kSpreadFields) {
+    const double v = u.spreads.*f.member;
+    const std::string p = ptr + "/spreads/" + f.key;
+    const std::string q = std::string("the spread \"") + f.key + "\"";
+    const char* fix = "give a relative spread of at least 0 and below 1 (0.1 lets the parameters vary by +-10 %)";
+    if (std::isnan(v))
+      report(p, q + " is NaN (not a number)", fix);
+    else if (v < 0)
+      report(p, q + " = " + num(v) + " is negative", fix);
+    else if (v >= 1)
+      report(p, q + " = " + num(v) + " is 1 or more, so a parameter could reach zero", fix);
+  }
 }
 
 // ---- public entry point -----------------------------------------------------------

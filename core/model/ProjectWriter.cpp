@@ -118,6 +118,14 @@ ojson writeStudy(const StudySettings& s) {
   return o;
 }
 
+ojson writeUncertainty(const UncertaintySettings& u) {
+  ojson o = ojson::object();
+  o["samples"] = u.samples;
+  o["seed"] = u.seed;
+  o["spreads"] = writeFields(kSpreadFields, u.spreads);
+  return o;
+}
+
 }  // namespace
 
 std::string serializeProject(const Project& p) {
@@ -138,6 +146,9 @@ std::string serializeProject(const Project& p) {
   o["scenarios"] = scenarios;
   o["parameters"] = writeParameters(p.parameters);
   o["study"] = writeStudy(p.study);
+  // Written only when it differs from the defaults, so that a project
+  // without a robust front reads and writes as it did before the section.
+  if (p.uncertainty != UncertaintySettings{}) o["uncertainty"] = writeUncertainty(p.uncertainty);
   // Text typed into the GUI is valid UTF-8; anything else is replaced rather
   // than making the save throw.
   return o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";

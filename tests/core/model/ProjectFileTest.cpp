@@ -62,6 +62,29 @@ TEST(ProjectFile, DefaultProjectRoundTripIsByteIdentical) {
   EXPECT_EQ(serializeProject(defaultProject()), text);
 }
 
+// A project without a robust front writes no uncertainty section, so files
+// written before the section existed read and write unchanged; one with only
+// other spreads than the defaults writes the whole section.
+TEST(ProjectFile, UncertaintySectionIsWrittenOnlyWhenItDiffersFromTheDefaults) {
+  EXPECT_EQ(serializeProject(defaultProject()).find("uncertainty"), std::string::npos);
+  Project p = defaultProject();
+  p.uncertainty.spreads.ua = 0.2;
+  const nlohmann::json j = projectToJson(p);
+  ASSERT_TRUE(j.contains("uncertainty"));
+  EXPECT_EQ(j["uncertainty"]["samples"], 0);
+  EXPECT_EQ(j["uncertainty"]["seed"], 1);
+  EXPECT_EQ(j["uncertainty"]["spreads"]["ua"], 0.2);
+  EXPECT_EQ(j["uncertainty"]["spreads"]["heat_pump_efficiency"], 0.10);
+  EXPECT_EQ(parseProject(serializeProject(p), "p.json").uncertainty, p.uncertainty);
+  // Spreads left out of the file keep their defaults.
+  nlohmann::json partial = projectToJson(defaultProject());
+  partial["uncertainty"] = {{"samples", 7}, {"spreads", {{"mass", 0.02}}}};
+  const Project read = parseProject(partial.dump(), "p.json");
+  EXPECT_EQ(read.uncertainty.samples, 7);
+  EXPECT_EQ(read.uncertainty.spreads.mass, 0.02);
+  EXPECT_EQ(read.uncertainty.spreads.ua, ParameterSpreads{}.ua);
+}
+
 TEST(ProjectFile, ModifiedProjectRoundTripsToAnEqualProject) {
   Project p = defaultProject();
   p.name =
@@ -72,6 +95,9 @@ TEST(ProjectFile, ModifiedProjectRoundTripsToAnEqualProject) {
   p.study.exhaustive = true;
   p.study.maxStates = 123456789012LL;
   p.study.screen = 300;
+  p.uncertainty.samples = 50;
+  p.uncertainty.seed = std::numeric_limits<std::uint64_t>::max();
+  p.uncertainty.spreads = {0.15, 0.0, 0.2, 1.0 / 3.0, 0.999};
   p.parameters.vehicle.mass_kg = 2500.125;
   p.parameters.coolant.cp_J_per_kgK = 3400.0 / 3.0;  // needs all 17 digits
   p.parameters.lines.cells = 3;
@@ -94,6 +120,8 @@ TEST(ProjectFile, ModifiedProjectRoundTripsToAnEqualProject) {
   Project back = parseProject(text, "modified");
   EXPECT_EQ(back, p);
   EXPECT_EQ(back.study.seed, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(back.uncertainty, p.uncertainty);
+  EXPECT_EQ(back.uncertainty.spreads.pump_head, 1.0 / 3.0);
   EXPECT_EQ(back.parameters.coolant.cp_J_per_kgK, 3400.0 / 3.0);
   EXPECT_EQ(serializeProject(back), text);
   EXPECT_EQ(projectToJson(p), nlohmann::json::parse(text));

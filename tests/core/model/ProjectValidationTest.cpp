@@ -479,6 +479,53 @@ TEST(ProjectValidation, ScreenIsACountOfArchitecturesOrZero) {
   EXPECT_TRUE(problemsAfter([](ojson& d) { d["study"]["screen"] = 300; }).empty());
 }
 
+// ---- uncertainty (docs/method.md#robust-front) -----------------------------------
+
+TEST(ProjectValidation, NegativeSpreadIsNamedWithItsPlace) {
+  auto ds = problemsAfter([](ojson& d) { d["uncertainty"] = {{"samples", 10}, {"spreads", {{"ua", -0.1}}}}; });
+  ASSERT_EQ(ds.size(), 1u) << testing::describe(ds);
+  EXPECT_TRUE(hasProblem(ds, "/uncertainty/spreads/ua", "the spread \"ua\" = -0.1 is negative"));
+  EXPECT_NE(ds[0].fix.find("at least 0 and below 1"), std::string::npos) << ds[0].fix;
+  EXPECT_EQ(ds[0].file, "p.json");
+}
+
+TEST(ProjectValidation, SpreadOfOneOrMoreCouldMakeAParameterZero) {
+  auto ds = problemsAfter([](ojson& d) {
+    d["uncertainty"] = {{"spreads", {{"pump_head", 1.0}, {"heat_pump_efficiency", 2.5}}}};
+  });
+  ASSERT_EQ(ds.size(), 2u) << testing::describe(ds);
+  EXPECT_TRUE(hasProblem(ds, "/uncertainty/spreads/pump_head", "the spread \"pump_head\" = 1 is 1 or more"));
+  EXPECT_TRUE(hasProblem(ds, "/uncertainty/spreads/heat_pump_efficiency", "= 2.5 is 1 or more"));
+  EXPECT_TRUE(problemsAfter([](ojson& d) { d["uncertainty"] = {{"spreads", {{"mass", 0.99}}}}; }).empty());
+  EXPECT_TRUE(problemsAfter([](ojson& d) { d["uncertainty"] = {{"spreads", {{"mass", 0}}}}; }).empty());
+}
+
+TEST(ProjectValidation, UnknownSpreadKeyIsRefusedWithASuggestion) {
+  auto ds = problemsAfter([](ojson& d) { d["uncertainty"] = {{"spreads", {{"pump_heads", 0.1}}}}; });
+  ASSERT_EQ(ds.size(), 1u) << testing::describe(ds);
+  EXPECT_TRUE(hasProblem(ds, "/uncertainty/spreads/pump_heads", "unknown key \"pump_heads\""));
+  EXPECT_NE(ds[0].fix.find("pump_head"), std::string::npos) << ds[0].fix;
+  auto top = problemsAfter([](ojson& d) { d["uncertainty"] = {{"sample", 10}}; });
+  ASSERT_EQ(top.size(), 1u) << testing::describe(top);
+  EXPECT_TRUE(hasProblem(top, "/uncertainty/sample", "unknown key \"sample\""));
+}
+
+TEST(ProjectValidation, UncertaintySamplesAreACountOrZero) {
+  auto ds = problemsAfter([](ojson& d) { d["uncertainty"] = {{"samples", -1}}; });
+  ASSERT_EQ(ds.size(), 1u) << testing::describe(ds);
+  EXPECT_TRUE(hasProblem(ds, "/uncertainty/samples", "\"samples\" = -1 is out of range"));
+  EXPECT_NE(ds[0].fix.find("or 0 for none"), std::string::npos) << ds[0].fix;
+  auto beyond = problemsAfter([](ojson& d) { d["uncertainty"] = {{"samples", 100001}}; });
+  EXPECT_TRUE(hasProblem(beyond, "/uncertainty/samples", "is out of range"));
+  auto seed = problemsAfter([](ojson& d) { d["uncertainty"] = {{"seed", -4}}; });
+  ASSERT_EQ(seed.size(), 1u) << testing::describe(seed);
+  EXPECT_EQ(seed[0].where, "/uncertainty/seed");
+  auto shape = problemsAfter([](ojson& d) { d["uncertainty"] = {{"spreads", 0.1}}; });
+  ASSERT_EQ(shape.size(), 1u) << testing::describe(shape);
+  EXPECT_EQ(shape[0].where, "/uncertainty/spreads");
+  EXPECT_TRUE(problemsAfter([](ojson& d) { d["uncertainty"] = {{"samples", 50}, {"seed", 9}}; }).empty());
+}
+
 TEST(ProjectValidation, ManyModesStayLinearInProblems) {
   // 3000 modes that all overlap: each is reported once against one partner.
   Project p = defaultProject();
