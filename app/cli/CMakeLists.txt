@@ -10,6 +10,7 @@ add_library(tmsarch_cli_commands STATIC
   ReasonTally.h ReasonTally.cpp
   InterruptGuard.h InterruptGuard.cpp
   SamplingOptions.h SamplingOptions.cpp
+  UncertaintyOptions.h UncertaintyOptions.cpp
   EnumerateCommand.cpp
   VerifyCommand.cpp
   SimulateCommand.cpp

@@ -19,6 +19,7 @@
 #include "ReasonTally.h"
 #include "SamplingOptions.h"
 #include "StudyCommandHooks.h"
+#include "UncertaintyOptions.h"
 #include "model/AtomicFile.h"
 #include "model/CycleNames.h"
 #include "model/Diagnostic.h"
@@ -216,7 +217,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   CommandLine cl(
       "study",
       "--out DIR [--project P] [--cycle FILE] [--sequences N] [--seed S] [--threads T] "
-      "[--screen K] [--timeseries LEVEL] [--no-pdf] | --resume DIR",
+      "[--screen K] [--uncertainty N [--uncertainty-seed S]] [--timeseries LEVEL] [--no-pdf] | --resume DIR",
       "Runs the whole study: enumerate, place valves, verify, simulate every verified architecture in "
       "every scenario, performance objective (lower is better) and Pareto front. Writes DIR/architectures/*.json, "
       "DIR/results.json, DIR/results.csv, DIR/timeseries/, DIR/features.json (what the front shares, see "
@@ -235,6 +236,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
             "screening funnel: run the objective's scenarios for every verified architecture, then every scenario "
             "only for the K best by non-dominated rank, plus the whole screening front (0 = no screening; default: "
             "the project's study settings)");
+  declareUncertaintyOptions(cl);
   cl.option("--out", "DIR", "output directory (created when missing)");
   cl.option("--timeseries", "LEVEL",
             "summary (default: vehicle-level columns and component temperatures), full (every element and flow) "
@@ -279,6 +281,10 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     if (!v) return kExitBadInput;
     options.screen = static_cast<int>(*v);
   }
+  UncertaintyOverrides uncertainty;
+  if (!readUncertaintyOptions(cl, err, &uncertainty)) return kExitBadInput;
+  options.uncertaintySamples = uncertainty.samples;
+  options.uncertaintySeed = uncertainty.seed;
   if (sampling.threads) options.threads = workerThreads(*sampling.threads);
   if (auto detail = cl.value("--timeseries")) {
     if (*detail == "summary") {
@@ -431,6 +437,20 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     const ScreeningCounts counts = screeningCounts(study);
     out << "screening: " << counts.screened << " ran the screening scenarios, " << counts.full
         << " went on to every scenario (" << study.settings.screen << " kept plus the screening front)\n";
+  }
+  if (study.uncertainty.samples > 0) {
+    std::string robust;
+    int zero = 0;
+    for (const ArchitectureResult& r : study.architectures)
+      if (r.robustness && r.robustness->onFront > 0)
+        appendItem(robust, " ",
+                   r.arch.id + " (" + std::to_string(r.robustness->onFront) + "/" +
+                       std::to_string(r.robustness->samples) + ")");
+      else if (r.robustness)
+        ++zero;
+    out << "robust front over " << study.uncertainty.samples
+        << " parameter samples: " << (robust.empty() ? "-" : robust) << "; " << zero
+        << " candidates never on the front\n";
   }
   out << "wrote " << dir->target() << " in " << elapsed << " s (" << study.threads << " threads)\n";
   const bool allOk = verified == static_cast<int>(study.architectures.size()) && failedRuns == 0;

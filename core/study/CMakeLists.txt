@@ -1,6 +1,7 @@
 add_library(tmsarch_study STATIC
   Objective.h Objective.cpp
   Pareto.h Pareto.cpp ScreeningFunnel.h ScreeningFunnel.cpp
+  Robustness.h RobustFront.h RobustFront.cpp ParameterSampling.h ParameterSampling.cpp
   ParallelFor.h ParallelFor.cpp
   SimulationBackend.h LocalSimulationBackend.cpp
   Study.h Study.cpp
@@ -30,6 +31,7 @@ add_library(tmsarch_study STATIC
   DecisionTree.h DecisionTree.cpp
   FrontExplanation.h FrontExplanation.cpp
   FrontExplanationReport.h FrontExplanationReport.cpp
+  RobustFrontReport.h RobustFrontReport.cpp
 )
 target_link_libraries(tmsarch_study PUBLIC tmsarch_model Threads::Threads PRIVATE tmsarch_warnings)
 # The study ties every earlier stage together.

@@ -100,7 +100,24 @@ std::string_view stageName(StudyStage stage) {
   return "not simulated";
 }
 
-json architectureJson(const Project& project, const ArchitectureResult& r, int rank, bool screened) {
+json robustnessJson(const Robustness& r) {
+  return {{"samples", r.samples},
+          {"on_front", r.onFront},
+          {"p_pareto", number(r.probability)},
+          {"samples_with_objective", r.withObjective},
+          {"objective_mean", optionalNumber(r.mean)},
+          {"objective_std", optionalNumber(r.stdDev)},
+          {"objective_p5", optionalNumber(r.p5)},
+          {"objective_p95", optionalNumber(r.p95)}};
+}
+
+json spreadsJson(const ParameterSpreads& spreads) {
+  json j = json::object();
+  for (const auto& f : schema::kSpreadFields) j[f.key] = number(spreads.*f.member);
+  return j;
+}
+
+json architectureJson(const Project& project, const ArchitectureResult& r, int rank, bool screened, bool robust) {
   json j;
   j["id"] = r.arch.id;
   j["origin"] = {{"sequence", r.arch.origin.sequence}, {"seed", r.arch.origin.seed}, {"policy", r.arch.origin.policy}};
@@ -124,6 +141,10 @@ json architectureJson(const Project& project, const ArchitectureResult& r, int r
     j["screen_rank"] = r.screenRank > 0 ? json(r.screenRank) : json(nullptr);
     j["stage_reason"] = r.stageReason.empty() ? json(nullptr) : json(r.stageReason);
   }
+  // Only a study with parameter samples has a robust front
+  // (docs/method.md#robust-front); null for an architecture that was no
+  // candidate.
+  if (robust) j["robustness"] = r.robustness ? robustnessJson(*r.robustness) : json(nullptr);
   json scenarios = json::array();
   for (const ScenarioResult& s : r.scenarios) scenarios.push_back(scenarioResultToJson(s));
   j["scenarios"] = scenarios;
@@ -149,6 +170,20 @@ std::string formatNumber(double v) {
 
 std::string formatOptional(const std::optional<double>& v) {
   return v ? formatNumber(*v) : "";
+}
+
+// The robust-front columns of results.csv, empty when the architecture was
+// no candidate.
+std::string robustnessFields(const ArchitectureResult& r) {
+  if (!r.robustness) return ",,,,,";
+  const Robustness& b = *r.robustness;
+  std::string out;
+  for (const std::string& field : {formatNumber(b.probability), formatOptional(b.mean), formatOptional(b.stdDev),
+                                   formatOptional(b.p5), formatOptional(b.p95)}) {
+    out += ',';
+    out += field;
+  }
+  return out;
 }
 
 // The columns after "error": audit, SOC, the energy breakdown, the fixed
@@ -215,6 +250,11 @@ json studyResultsToJson(const Project& project, const StudyResult& study) {
                 {"policy", std::string(policyName(study.settings.policy))},
                 {"exhaustive", study.settings.exhaustive}};
   if (study.settings.screen > 0) j["study"]["screen"] = study.settings.screen;
+  const bool robust = study.uncertainty.samples > 0;
+  if (robust)
+    j["study"]["uncertainty"] = {{"samples", study.uncertainty.samples},
+                                 {"seed", study.uncertainty.seed},
+                                 {"spreads", spreadsJson(study.uncertainty.spreads)}};
   j["objective"] = {
       {"definition",
        "j = E/max E + t_heat/max t_heat over the simulated architectures; E and t_heat are weighted sums over the "
@@ -249,7 +289,7 @@ json studyResultsToJson(const Project& project, const StudyResult& study) {
   std::vector<int> ranks = paretoRanks(points);
   json archs = json::array();
   for (std::size_t i = 0; i < study.architectures.size(); ++i)
-    archs.push_back(architectureJson(project, study.architectures[i], ranks[i], study.settings.screen > 0));
+    archs.push_back(architectureJson(project, study.architectures[i], ranks[i], study.settings.screen > 0, robust));
   j["architectures"] = archs;
   j["sequences"] = sequencesJson(study);
   return j;
@@ -264,8 +304,13 @@ std::string studyResultsCsv(const Project&, const StudyResult& study) {
       "architecture,valves,t_junctions,cross_junctions,complexity_factor,multiway_factor,objective,pareto,scenario,"
       "kind,mode,status,delta_T_cabin_K,delta_T_battery_K,battery_rise_K,energy_kWh,t_heat_s,modes_visited,error,"
       "audit_residual,final_soc,compressor_kWh,pumps_kWh,fans_kWh,heaters_kWh,from_ambient_kWh,drivetrain_loss_kWh,"
-      "battery_joule_kWh,to_cabin_kWh,to_battery_kWh,ambient_loss_kWh,mode_waste_Lpm,mean_T_c_C,mean_T_e_C\n";
+      "battery_joule_kWh,to_cabin_kWh,to_battery_kWh,ambient_loss_kWh,mode_waste_Lpm,mean_T_c_C,mean_T_e_C";
+  // The robust front's columns close every row of a study with samples only,
+  // so that a study without them writes the file as before.
+  const bool robust = study.uncertainty.samples > 0;
+  out += robust ? ",p_pareto,objective_mean,objective_std,objective_p5,objective_p95\n" : "\n";
   for (const ArchitectureResult& r : study.architectures) {
+    const std::string tail = (robust ? robustnessFields(r) : std::string()) + "\n";
     const Complexity& c = r.arch.complexity;
     std::string head = csvField(r.arch.id) + "," + std::to_string(c.valves) + "," + std::to_string(c.tJunctions) + "," +
                        std::to_string(c.crossJunctions) + "," + std::to_string(c.factor) + "," +
@@ -275,7 +320,7 @@ std::string studyResultsCsv(const Project&, const StudyResult& study) {
       std::string why = !r.error.empty() ? r.error : "not verified";
       for (const VerificationIssue& issue : r.verification.issues)
         why += "; mode " + std::to_string(issue.mode) + ": " + issue.reason;
-      out += head + ",,,not verified,,,,,,," + csvField(why) + std::string(15, ',') + "\n";
+      out += head + ",,,not verified,,,,,,," + csvField(why) + std::string(15, ',') + tail;
       continue;
     }
     for (const ScenarioResult& s : r.scenarios) {
@@ -287,7 +332,7 @@ std::string studyResultsCsv(const Project&, const StudyResult& study) {
              (s.ok ? "ok" : "failed") + "," + metric(s.deltaT_cabin_K) + "," + metric(s.deltaT_battery_K) + "," +
              metric(s.batteryRise_K) + "," + metric(s.energy_kWh) + "," +
              (s.ok ? formatOptional(s.tHeat_s) : std::string()) + "," + visited + "," +
-             (s.ok ? std::string() : csvField(s.error)) + "," + explanationFields(s) + "\n";
+             (s.ok ? std::string() : csvField(s.error)) + "," + explanationFields(s) + tail;
     }
   }
   return out;

@@ -14,6 +14,8 @@
 
 #include "model/Diagnostic.h"
 #include "study/ParallelFor.h"
+#include "study/ParameterSampling.h"
+#include "study/RobustFront.h"
 #include "study/ScenarioCycles.h"
 #include "study/ScreeningFunnel.h"
 #include "study/SimulationBackend.h"
@@ -296,6 +298,91 @@ void computeObjectiveAndFront(const Project& project, StudyResult& study) {
   for (std::size_t i = 0; i < study.architectures.size(); ++i) study.architectures[i].pareto = front[i];
 }
 
+// The robust front (docs/method.md#robust-front): every candidate runs the
+// objective scenarios once per parameter sample, all candidates of a sample
+// with the same perturbed parameters. A task is (sample, architecture),
+// numbered sample x architectures + architecture, so any rank or thread that
+// simulates it computes the same thing; the aggregation runs once, in sample
+// order, after every result is stored.
+void runRobustFront(const StudyStages& stages, const Project& project, StudyResult& study,
+                    const std::vector<CycleSource>& cycles, const std::vector<int>& sourceOfScenario,
+                    Reporter& reporter, SimulationBackend& backend, const CancelFlag* cancel) {
+  const int samples = study.uncertainty.samples;
+  Project nominal = project;
+  nominal.uncertainty = study.uncertainty;
+  std::vector<Project> perturbed;
+  for (int k = 0; k < samples; ++k) perturbed.push_back(perturbedProject(nominal, study.uncertainty.seed, k));
+  const std::size_t archCount = study.architectures.size();
+  std::vector<std::size_t> candidates;  // verified, and through the whole suite in a screened study
+  for (std::size_t a = 0; a < archCount; ++a) {
+    const ArchitectureResult& r = study.architectures[a];
+    if (r.verified && (study.settings.screen <= 0 || r.stage == StudyStage::Full)) candidates.push_back(a);
+  }
+  std::vector<std::size_t> tasks;
+  for (int k = 0; k < samples; ++k)
+    for (std::size_t a : candidates) tasks.push_back(static_cast<std::size_t>(k) * archCount + a);
+  const std::vector<std::size_t> which = objectiveScenarioIndices(project);
+  std::vector<std::vector<std::optional<ObjectiveTerms>>> terms(samples,
+                                                                std::vector<std::optional<ObjectiveTerms>>(archCount));
+  std::atomic<std::int64_t> simulated{0};
+  const auto taskCount = static_cast<std::int64_t>(tasks.size());
+  reporter.progress("robust", 0, taskCount);
+  SimulateArchitecture simulateOne = [&](std::size_t task) {
+    const Project& sampled = perturbed[task / archCount];
+    const Architecture& arch = study.architectures[task % archCount].arch;
+    std::vector<ScenarioResult> runs;
+    std::unique_ptr<PlantNetwork> plant;
+    std::string plantError;
+    try {
+      plant = std::make_unique<PlantNetwork>(stages.buildPlant(sampled, arch));
+    } catch (const std::exception& e) {
+      plantError = "plant building failed: " + describe(e);
+    }
+    for (std::size_t s : which) {
+      const Scenario& scenario = sampled.scenarios[s];
+      const CycleSource& source = cycles[sourceOfScenario[s]];
+      ScenarioResult result;
+      if (cancelled(cancel)) {
+        result = notRun(scenario, "not run: the study was cancelled");
+      } else if (!plantError.empty() || !source.error.empty()) {
+        result = notRun(scenario, plantError.empty() ? source.error : plantError);
+      } else {
+        try {
+          result = stages.simulate(sampled, arch, *plant, scenario, *source.cycle, cancel);
+        } catch (const std::exception& e) {
+          result = notRun(scenario, "simulation failed: " + describe(e));
+        }
+        result.scenario = scenario.name;
+        result.kind = scenario.kind;
+        result.series = {};  // only the metrics enter the objective
+      }
+      runs.push_back(std::move(result));
+    }
+    reporter.progress("robust", ++simulated, taskCount, arch.id);
+    return runs;
+  };
+  StoreArchitecture store = [&](std::size_t task, std::vector<ScenarioResult>&& runs) {
+    terms[task / archCount][task % archCount] = objectiveTerms(project, study.objective, runs);
+  };
+  backend.run(tasks, simulateOne, store, cancel);
+  if (cancelled(cancel)) {
+    study.cancelled = true;
+    return;
+  }
+  std::vector<std::vector<ObjectivePoint>> points(samples);
+  for (int k = 0; k < samples; ++k) {
+    std::vector<std::optional<ObjectiveTerms>> sampleTerms;
+    for (std::size_t a : candidates) sampleTerms.push_back(terms[k][a]);
+    ObjectiveDefinition definition;
+    definition.scenarios = study.objective.scenarios;
+    const std::vector<std::optional<double>> objectives = performanceObjectives(sampleTerms, definition);
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      points[k].push_back({double(study.architectures[candidates[c]].arch.complexity.factor), objectives[c]});
+  }
+  const std::vector<Robustness> robustness = aggregateRobustness(points);
+  for (std::size_t c = 0; c < candidates.size(); ++c) study.architectures[candidates[c]].robustness = robustness[c];
+}
+
 }  // namespace
 
 StudyResult runStudyWith(const StudyStages& stages, const Project& project, const StudyOptions& options,
@@ -305,6 +392,9 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   if (options.sequences) study.settings.sequences = *options.sequences;
   if (options.seed) study.settings.seed = *options.seed;
   if (options.screen) study.settings.screen = *options.screen;
+  study.uncertainty = project.uncertainty;
+  if (options.uncertaintySamples) study.uncertainty.samples = *options.uncertaintySamples;
+  if (options.uncertaintySeed) study.uncertainty.seed = *options.uncertaintySeed;
   study.threads = resolveThreads(options, study.settings);
   study.settings.threads = 0;  // results never depend on it; StudyResult::threads says what ran
   Reporter reporter(callbacks);
@@ -447,6 +537,13 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   computeObjectiveAndFront(project, study);
   reporter.progress("pareto", 1, 1);
   study.timings.push_back({"pareto", secondsSince(start)});
+
+  // 5. The robust front over the parameter samples (docs/method.md#robust-front).
+  if (study.uncertainty.samples > 0 && !study.cancelled) {
+    start = Clock::now();
+    runRobustFront(stages, project, study, cycles, sourceOfScenario, reporter, backend, cancel);
+    study.timings.push_back({"robust", secondsSince(start)});
+  }
   return study;
 }
 

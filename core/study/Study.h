@@ -12,6 +12,7 @@
 #include "model/Project.h"
 #include "sim/ScenarioResult.h"
 #include "study/Objective.h"
+#include "study/Robustness.h"
 #include "verify/Verifier.h"
 
 namespace tmsarch {
@@ -37,7 +38,10 @@ struct StudyOptions {
   std::optional<int> sequences;          // overrides Project::study.sequences
   std::optional<std::uint64_t> seed;     // overrides Project::study.seed
   std::optional<int> screen;             // overrides Project::study.screen (0: no screening)
-  std::string projectDir;                // relative cycle paths are resolved against it
+  // Override Project::uncertainty.samples and .seed (docs/method.md#robust-front).
+  std::optional<int> uncertaintySamples;
+  std::optional<std::uint64_t> uncertaintySeed;
+  std::string projectDir;  // relative cycle paths are resolved against it
   TimeSeriesDetail timeSeries = TimeSeriesDetail::Summary;
   // Where the simulations run; null: this process's `threads`.
   SimulationBackend* simulation = nullptr;
@@ -76,6 +80,10 @@ struct ArchitectureResult {
   StudyStage stage = StudyStage::NotSimulated;
   int screenRank = 0;
   std::string stageReason;
+  // Robust front only (docs/method.md#robust-front): P(Pareto) and the
+  // objective's spread over the parameter samples; unset for an architecture
+  // that was not a candidate and in a study without samples.
+  std::optional<Robustness> robustness;
 };
 
 // Figures of the enumeration stage kept for the report (the architectures
@@ -95,7 +103,8 @@ struct StageTiming {
 };
 
 struct StudyResult {
-  StudySettings settings;  // as run (overrides applied)
+  StudySettings settings;           // as run (overrides applied)
+  UncertaintySettings uncertainty;  // as run (overrides applied); 0 samples: no robust front
   EnumerationSummary enumeration;
   std::vector<ArchitectureResult> architectures;  // enumeration order
   ObjectiveDefinition objective;                  // which scenarios entered Eq. 9 and the maxima

@@ -251,6 +251,20 @@ ScenarioResult readScenario(const Project& project, const Fields& f, const json&
   return r;
 }
 
+// The robust front of one architecture (docs/method.md#robust-front).
+Robustness readRobustness(const Fields& f, const json& o, const std::string& ptr) {
+  Robustness r;
+  r.samples = static_cast<int>(f.integer(o, ptr, "samples"));
+  r.onFront = static_cast<int>(f.integer(o, ptr, "on_front"));
+  r.probability = f.number(o, ptr, "p_pareto");
+  r.withObjective = static_cast<int>(f.integer(o, ptr, "samples_with_objective"));
+  r.mean = f.optionalNumber(o, ptr, "objective_mean");
+  r.stdDev = f.optionalNumber(o, ptr, "objective_std");
+  r.p5 = f.optionalNumber(o, ptr, "objective_p5");
+  r.p95 = f.optionalNumber(o, ptr, "objective_p95");
+  return r;
+}
+
 ArchitectureResult readArchitecture(const Project& project, const Fields& f, const json& a, const std::string& ptr,
                                     const fs::path& root, const std::string& file) {
   ArchitectureResult r;
@@ -307,6 +321,8 @@ ArchitectureResult readArchitecture(const Project& project, const Fields& f, con
     if (const std::optional<double> rank = f.optionalNumber(a, ptr, "screen_rank"))
       r.screenRank = static_cast<int>(*rank);
   if (f.optionalMember(a, "stage_reason")) r.stageReason = f.optionalString(a, ptr, "stage_reason").value_or("");
+  if (const json* robust = f.optionalMember(a, "robustness"); robust && !robust->is_null())
+    r.robustness = readRobustness(f, *robust, ptr + "/robustness");
   return r;
 }
 
@@ -462,6 +478,19 @@ LoadedStudy readStudyDirectory(const std::string& dir, const StudyDirectoryOptio
   // command-line --screen overrides the project).
   const json* screen = f.optionalMember(settings, "screen");
   study.settings.screen = screen && screen->is_number_integer() ? screen->get<int>() : 0;
+  // Likewise for the robust front (a command-line --uncertainty overrides it).
+  study.uncertainty = UncertaintySettings{};
+  if (const json* u = f.optionalMember(settings, "uncertainty")) {
+    const std::string up = "/study/uncertainty";
+    study.uncertainty.samples = static_cast<int>(f.integer(*u, up, "samples"));
+    const json& useed = f.member(*u, up, "seed");
+    if (!useed.is_number_unsigned() && !(useed.is_number_integer() && useed.get<std::int64_t>() >= 0))
+      refuse(file, up + "/seed", "expected a non-negative whole number");
+    study.uncertainty.seed = useed.get<std::uint64_t>();
+    const json& spreads = f.member(*u, up, "spreads");
+    for (const auto& field : schema::kSpreadFields)
+      study.uncertainty.spreads.*field.member = f.number(spreads, up + "/spreads", field.key);
+  }
 
   const json& objective = f.member(results, "", "objective");
   const json& objectiveScenarios = f.array(objective, "/objective", "scenarios");

@@ -12,6 +12,7 @@
 #include "study/FixedDecimals.h"
 #include "study/FrontExplanation.h"
 #include "study/FrontExplanationReport.h"
+#include "study/RobustFrontReport.h"
 #include "study/ScreeningFunnel.h"
 #include "study/StudyCharts.h"
 #include "study/TextJoin.h"
@@ -476,6 +477,7 @@ ReportDocument buildStudyReport(const Project& p, const StudyResult& study, cons
   pareto.blocks.push_back(paragraph(objectiveText(study)));
   pareto.blocks.push_back(tableBlock(paretoTable(study)));
   doc.sections.push_back(std::move(pareto));
+  if (study.uncertainty.samples > 0) doc.sections.push_back(robustFrontSection(study));
   doc.sections.push_back(frontExplanationSection(explainFront(p, study)));
 
   for (const ArchitectureResult& r : study.architectures)

@@ -1,5 +1,5 @@
 tmsarch_add_gtest(test_cli
-  SOURCES ValidateCommandTest.cpp ShowCommandTest.cpp CommandLineTest.cpp ExportCommandTest.cpp SamplingOptionsTest.cpp
+  SOURCES ValidateCommandTest.cpp ShowCommandTest.cpp CommandLineTest.cpp ExportCommandTest.cpp SamplingOptionsTest.cpp UncertaintyOptionsTest.cpp
           ScenariosCommandTest.cpp ExplainCommandTest.cpp EnumerateSummaryTest.cpp ReasonTallyTest.cpp CliTestSupport.h
   LIBS tmsarch_cli_commands)
 

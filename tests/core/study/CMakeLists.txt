@@ -3,6 +3,7 @@ tmsarch_add_gtest(test_study
           StudyReportTest.cpp StudyDirectoryTest.cpp StudyDirectoryReaderTest.cpp SankeyChartTest.cpp
           ModeSequencesTest.cpp ExplanationReportTest.cpp DecisionTreeTest.cpp ConfusionTest.cpp ArchitectureFeaturesTest.cpp
           FrontExplanationTest.cpp ScenarioResultCodecTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
+          RobustFrontTest.cpp
   LIBS tmsarch_study)
 
 # The pipeline on the real stages (needs every stage library).
@@ -44,7 +45,29 @@ grep -q "^screening: " "$1.out" || { echo "terminal has no stage counts"; exit 1
 echo ok]=] $<TARGET_FILE:tmsarch-cli> "${study_out}-screen")
   set_tests_properties(cli_study_screen_says_each_stage PROPERTIES
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen" PASS_REGULAR_EXPRESSION "^ok" TIMEOUT 120)
-  foreach(bad "--threads;-1" "--sequences;-3" "--screen;-1" "--cycle;/nonexistent.csv" "--timeseries;some")
+  # The robust front (docs/method.md#robust-front) on the real stages: every
+  # output carries it, results do not depend on the thread count, and
+  # --uncertainty 0 writes what a study without the option writes.
+  add_test(NAME cli_study_robust_front
+           COMMAND sh -c [=[
+rm -rf "$1" "$1-t1" "$1-0" "$1-none"
+"$0" study --sequences 6 --uncertainty 3 --threads 2 --timeseries none --no-pdf --out "$1" >"$1.out" 2>&1 || exit 1
+"$0" study --sequences 6 --uncertainty 3 --threads 1 --timeseries none --no-pdf --out "$1-t1" >/dev/null 2>&1 || exit 1
+cmp "$1/results.json" "$1-t1/results.json" || { echo "results depend on the thread count"; exit 1; }
+cmp "$1/results.csv" "$1-t1/results.csv" || { echo "csv depends on the thread count"; exit 1; }
+grep -q '"p_pareto": ' "$1/results.json" || { echo "no robustness"; exit 1; }
+grep -q '"uncertainty": {' "$1/results.json" || { echo "no study.uncertainty"; exit 1; }
+head -1 "$1/results.csv" | grep -q ',p_pareto,objective_mean,objective_std,objective_p5,objective_p95$' || { echo "csv columns"; exit 1; }
+grep -q '<section id="robust">' "$1/report.html" || { echo "no report section"; exit 1; }
+grep -q "^robust front over 3 parameter samples: " "$1.out" || { echo "terminal"; exit 1; }
+"$0" study --sequences 6 --uncertainty 0 --threads 2 --timeseries none --no-pdf --out "$1-0" >/dev/null 2>&1 || exit 1
+"$0" study --sequences 6 --threads 2 --timeseries none --no-pdf --out "$1-none" >/dev/null 2>&1 || exit 1
+cmp "$1-0/results.json" "$1-none/results.json" || { echo "--uncertainty 0 changed results.json"; exit 1; }
+grep -q 'robustness\|uncertainty' "$1-none/results.json" && { echo "robust fields without samples"; exit 1; }
+echo ok]=] $<TARGET_FILE:tmsarch-cli> "${study_out}-robust")
+  set_tests_properties(cli_study_robust_front PROPERTIES
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen" PASS_REGULAR_EXPRESSION "^ok" TIMEOUT 300)
+  foreach(bad "--threads;-1" "--sequences;-3" "--screen;-1" "--uncertainty;-1" "--uncertainty-seed;-2" "--cycle;/nonexistent.csv" "--timeseries;some")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME cli_study_rejects${name}
              COMMAND sh -c [=["$0" study --out "$1" $2 $3 2>&1; test $? -eq 2]=] $<TARGET_FILE:tmsarch-cli>

@@ -62,6 +62,27 @@ TEST(RealStudy, ScreenedStudyHasTheFullStudysFrontAndObjectives) {
   EXPECT_GT(stopped, 0);
 }
 
+// The robust front on the real stages with every spread 0: each sample
+// rebuilds the plants from an unchanged copy of the project and reproduces the
+// nominal objective bit for bit (docs/method.md#robust-front).
+TEST(RealStudy, RobustFrontWithZeroSpreadsReproducesTheNominalFront) {
+  Project p = defaultProject();
+  p.uncertainty.spreads = {0, 0, 0, 0, 0};
+  StudyOptions options = smallStudy(2);
+  options.uncertaintySamples = 2;
+  options.timeSeries = TimeSeriesDetail::None;
+  const StudyResult r = runStudy(p, options);
+  ASSERT_FALSE(r.architectures.empty());
+  for (const ArchitectureResult& a : r.architectures) {
+    SCOPED_TRACE(a.arch.id);
+    ASSERT_TRUE(a.robustness);
+    ASSERT_TRUE(a.objective);
+    EXPECT_EQ(a.robustness->probability, a.pareto ? 1.0 : 0.0);
+    EXPECT_EQ(*a.robustness->mean, *a.objective);
+    EXPECT_EQ(*a.robustness->stdDev, 0.0);
+  }
+}
+
 TEST(RealStudy, ResultsJsonIsIdenticalForOneAndTwoThreads) {
   const Project& p = defaultProject();
   StudyResult one = runStudy(p, smallStudy(1));

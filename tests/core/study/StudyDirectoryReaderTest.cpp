@@ -163,6 +163,47 @@ TEST_F(StudyDirectoryReading, ReadsBackTheStagesOfAScreenedStudy) {
   EXPECT_NE(refusal().find("/architectures/1/stage: unknown stage \"halfway\""), std::string::npos) << refusal();
 }
 
+// The robust front (docs/method.md#robust-front): the sample settings and
+// every architecture's figures read back to the values written, and writing
+// the read study again gives the same fields.
+TEST_F(StudyDirectoryReading, ReadsBackTheRobustFront) {
+  study_.uncertainty.samples = 50;
+  study_.uncertainty.seed = 9;
+  study_.uncertainty.spreads = {0.1, 0.05, 0.2, 1.0 / 3.0, 0.0};
+  Robustness r;
+  r.samples = 50;
+  r.onFront = 37;
+  r.probability = 0.74;
+  r.withObjective = 49;
+  r.mean = 1.0 / 3.0;
+  r.stdDev = 0.0125;
+  r.p5 = 0.3;
+  r.p95 = 0.375;
+  study_.architectures[0].robustness = r;
+  Robustness none;
+  none.samples = 50;
+  none.withObjective = 0;  // never had an objective: no figures
+  study_.architectures[2].robustness = none;
+  fs::remove_all(dir_);
+  writeStudyFiles(project_, study_, dir_.string());
+  const LoadedStudy back = readStudyDirectory(dir_.string());
+  EXPECT_EQ(back.study.uncertainty, study_.uncertainty);
+  ASSERT_EQ(back.study.architectures.size(), 3u);
+  EXPECT_EQ(back.study.architectures[0].robustness, r);
+  EXPECT_FALSE(back.study.architectures[1].robustness);  // not verified: no candidate
+  EXPECT_EQ(back.study.architectures[2].robustness, none);
+  const json written = json::parse(readFile((dir_ / "results.json").string()));
+  const json again = json::parse(serializeStudyResults(back.project, back.study));
+  EXPECT_EQ(again["study"], written["study"]);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(again["architectures"][i]["robustness"], written["architectures"][i]["robustness"]) << i;
+  EXPECT_TRUE(written["architectures"][1]["robustness"].is_null());
+
+  editJson("results.json", [](json& j) { j["architectures"][0]["robustness"]["on_front"] = "many"; });
+  EXPECT_NE(refusal().find("/architectures/0/robustness/on_front: expected a whole number"), std::string::npos)
+      << refusal();
+}
+
 TEST_F(StudyDirectoryReading, RefusesADirectoryWithoutRunJson) {
   fs::remove(dir_ / "run.json");
   const std::string why = refusal();
