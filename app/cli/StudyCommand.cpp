@@ -105,9 +105,12 @@ constexpr const char* kResumeFile = "resume.json";
 constexpr const char* kJournalFile = "journal.bin";
 
 std::string projectDigest(const Project& project) {
+  // Brushed ranges select among results; they do not change them.
+  Project inputs = project;
+  inputs.brushes.clear();
   char hex[24];
   std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(StudyJournal::checksum(serializeProject(project))));
+                static_cast<unsigned long long>(StudyJournal::checksum(serializeProject(inputs))));
   return hex;
 }
 

@@ -20,4 +20,10 @@ const Scenario* Project::findScenario(std::string_view scenarioName) const {
   return nullptr;
 }
 
+bool sameStudyInputs(const Project& a, const Project& b) {
+  Project withoutBrushes = b;
+  withoutBrushes.brushes = a.brushes;
+  return a == withoutBrushes;
+}
+
 }  // namespace tmsarch

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "model/Component.h"
+#include "model/MetricBrush.h"
 #include "model/Mode.h"
 #include "model/Scenario.h"
 #include "model/SimulationParameters.h"
@@ -26,6 +27,9 @@ struct Project {
   std::vector<Scenario> scenarios;
   SimulationParameters parameters;
   StudySettings study;
+  // What the parallel-coordinates view selects; every brush must hold (they
+  // AND together). Not an input of the study (sameStudyInputs).
+  std::vector<MetricBrush> brushes;
 
   int componentIndex(std::string_view id) const;  // -1 when unknown
   int modeIndex(int modeNumber) const;            // -1 when unknown
@@ -33,5 +37,9 @@ struct Project {
 
   bool operator==(const Project&) const = default;
 };
+
+// Equal but for the brushes: results computed for one project are the
+// results of the other.
+bool sameStudyInputs(const Project& a, const Project& b);
 
 }  // namespace tmsarch

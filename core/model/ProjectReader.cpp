@@ -318,6 +318,27 @@ void readStudy(JsonReader& r, const nlohmann::json& root, Project& p) {
   if (auto v = readInt(r, *sj, ptr, "screen", false)) s.screen = *v;
 }
 
+void readBrushes(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* arr = r.array(root, "", "brushes", false);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const auto& v = (*arr)[i];
+    const std::string ptr = "/brushes/" + std::to_string(i);
+    if (!v.is_object()) {
+      r.error(ptr,
+              "expected an object {\"metric\": ..., \"min\": ..., \"max\": ...}, not " + std::string(v.type_name()),
+              "give each brushed range as the metric's key and its bounds");
+      continue;
+    }
+    r.checkKeys(v, ptr, {"metric", "min", "max"});
+    MetricBrush b;
+    b.metric = r.string(v, ptr, "metric", true).value_or("");
+    if (auto lo = readNumber(r, v, ptr, "min", true)) b.min = *lo;
+    if (auto hi = readNumber(r, v, ptr, "max", true)) b.max = *hi;
+    p.brushes.push_back(std::move(b));
+  }
+}
+
 void readPumpPriority(JsonReader& r, const nlohmann::json& root, Project& p) {
   const auto* arr = r.array(root, "", "pump_priority", false);
   if (!arr) return;
@@ -343,7 +364,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   }
   r.checkKeys(root, "",
               {"format", "schema_version", "name", "description", "components", "pump_priority", "modes", "scenarios",
-               "parameters", "study"});
+               "parameters", "study", "brushes"});
   auto format = r.string(root, "", "format", true);
   if (format && *format != kFormat) {
     r.error("/format", "not a tmsarch project (format \"" + JsonReader::printable(*format) + "\")",
@@ -365,6 +386,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   readScenarios(r, root, p);
   readParameters(r, root, p);
   readStudy(r, root, p);
+  readBrushes(r, root, p);
 }
 
 // Every index a loaded project holds points at something that exists. The

@@ -150,6 +150,12 @@ inline constexpr Field<StudySettings> kStudyFields[] = {
 inline constexpr double kBandMin_C = -273.15;
 inline constexpr double kBandMax_C = 1000;
 
+// The metric keys a brush may name: those of StudyMetrics (core/study, a
+// layer above the model), which a test keeps equal to this list.
+inline constexpr const char* kBrushMetricKeys[] = {
+    "complexity_factor", "multiway_factor",      "valves", "objective", "weighted_energy",
+    "weighted_t_heat",   "weighted_battery_rise"};
+
 inline constexpr int kMaxModeNumber = 1000000;
 inline constexpr int kMaxSequences = 100000000;
 inline constexpr int kMaxThreads = 1024;

@@ -83,6 +83,7 @@ std::vector<Diagnostic> ProjectValidator::run() {
   checkScenarios();
   checkParameters();
   checkStudy();
+  checkBrushes();
   return std::move(out_);
 }
 
@@ -514,6 +515,30 @@ void ProjectValidator::checkStudy() {
            "keep between 1 and " + std::to_string(kMaxSequences) +
                " architectures for the full scenario suite, or 0 for no screening");
   for (const auto& f : kStudyFields) checkRange(ptr, f.key, s.*f.member, f.min, f.max);
+}
+
+void ProjectValidator::checkBrushes() {
+  std::vector<std::string> keys;
+  std::string allowed;
+  for (const char* k : kBrushMetricKeys) {
+    keys.emplace_back(k);
+    allowed += std::string(allowed.empty() ? "" : ", ") + k;
+  }
+  for (std::size_t i = 0; i < project_.brushes.size(); ++i) {
+    const MetricBrush& b = project_.brushes[i];
+    const std::string ptr = "/brushes/" + std::to_string(i);
+    if (std::find(keys.begin(), keys.end(), b.metric) == keys.end()) {
+      const std::string guess = JsonReader::closestMatch(b.metric, keys);
+      report(ptr + "/metric", "unknown metric \"" + JsonReader::printable(b.metric) + "\" in a brushed range",
+             (guess.empty() ? "" : "did you mean \"" + guess + "\"? ") + "use one of: " + allowed +
+                 "; or remove the brush");
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (project_.brushes[j].metric == b.metric)
+        report(ptr + "/metric", "a second brushed range on \"" + JsonReader::printable(b.metric) + "\"",
+               "keep one range per metric (the view brushes an axis once)");
+    if (!(b.min <= b.max)) report(ptr, "the brushed range is empty (min > max)", "give \"min\" at most \"max\"");
+  }
 }
 
 // ---- public entry point -----------------------------------------------------------

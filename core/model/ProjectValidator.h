@@ -40,6 +40,7 @@ class ProjectValidator {
   void checkScenarios();
   void checkParameters();
   void checkStudy();
+  void checkBrushes();
 
   bool edgesUsable(std::size_t modeIndex) const;  // every edge joins two different known components
 

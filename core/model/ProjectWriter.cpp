@@ -138,6 +138,13 @@ std::string serializeProject(const Project& p) {
   o["scenarios"] = scenarios;
   o["parameters"] = writeParameters(p.parameters);
   o["study"] = writeStudy(p.study);
+  // Written only when there are any, so that a project never brushed reads
+  // and writes as it did before brushes were saved.
+  if (!p.brushes.empty()) {
+    ojson brushes = ojson::array();
+    for (const MetricBrush& b : p.brushes) brushes.push_back({{"metric", b.metric}, {"min", b.min}, {"max", b.max}});
+    o["brushes"] = brushes;
+  }
   // Text typed into the GUI is valid UTF-8; anything else is replaced rather
   // than making the save throw.
   return o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "FakeStages.h"
+#include "model/ProjectSchema.h"
 #include "study/Objective.h"
 #include "study/ResultsFiles.h"
 #include "study/SimulationBackend.h"
@@ -188,6 +189,15 @@ TEST(StudyPipeline, WeightedScenarioSumsAsParetoAxes) {
   std::vector<bool> front = paretoFrontOver(p, r.architectures, StudyMetric::Valves, StudyMetric::WeightedHeatTime);
   EXPECT_EQ(front, std::vector<bool>({false, true, true, false, false}));
   EXPECT_EQ(metricFromKey(metricKey(StudyMetric::WeightedBatteryRise)), StudyMetric::WeightedBatteryRise);
+}
+
+// The project file's brushes may name exactly the metrics of StudyMetrics
+// (the model library keeps its own list: it sits below the study).
+TEST(StudyPipeline, BrushKeysOfTheProjectFileAreTheStudyMetrics) {
+  std::vector<std::string> study, schema;
+  for (StudyMetric m : allMetrics()) study.emplace_back(metricKey(m));
+  for (const char* k : schema::kBrushMetricKeys) schema.emplace_back(k);
+  EXPECT_EQ(study, schema);
 }
 
 TEST(StudyPipeline, TimeSeriesDetailKeepsTheColumnsAsked) {
