@@ -18,6 +18,7 @@ tmsarch_add_qttest(test_ui_study)
 tmsarch_add_qttest(test_ui_architecture_export)
 tmsarch_add_qttest(test_ui_results)
 tmsarch_add_qttest(test_ui_comparison)
+tmsarch_add_qttest(test_ui_explore)
 tmsarch_add_qttest(test_ui_problems)
 tmsarch_add_qttest(test_ui_editing)
 # It runs (and cancels) a study; on a loaded machine that takes a while.
@@ -36,3 +37,7 @@ add_subdirectory(report)
 # Not a test: writes the README screenshots (see ui_screenshots.cpp).
 add_executable(ui_screenshots ui_screenshots.cpp UiTestSupport.h UiTestSupport.cpp)
 target_link_libraries(ui_screenshots PRIVATE tmsarch_ui Qt6::Test tmsarch_warnings)
+
+# Not a test: shows the exploring views for packaging/explore-screenshots.sh.
+add_executable(explore_screenshots explore_screenshots.cpp UiTestSupport.h UiTestSupport.cpp)
+target_link_libraries(explore_screenshots PRIVATE tmsarch_ui Qt6::Test tmsarch_warnings)

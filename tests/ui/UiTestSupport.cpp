@@ -12,9 +12,10 @@
 namespace tmsarch::ui::test {
 
 void dragInView(QGraphicsView* view, const QPointF& fromScene, const QPointF& toScene) {
-  QWidget* viewport = view->viewport();
-  const QPoint from = view->mapFromScene(fromScene);
-  const QPoint to = view->mapFromScene(toScene);
+  dragInWidget(view->viewport(), view->mapFromScene(fromScene), view->mapFromScene(toScene));
+}
+
+void dragInWidget(QWidget* viewport, const QPoint& from, const QPoint& to) {
   QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
   constexpr int kSteps = 5;
   // Moves go through the window: the widget overload of mouseMove only

@@ -8,12 +8,17 @@
 class QGraphicsView;
 class QPointF;
 class QTableWidget;
+class QWidget;
+class QPoint;
 
 namespace tmsarch::ui::test {
 
 // Drags with the left button from one scene point to another on the view's
 // viewport: press, intermediate moves, release (real mouse events).
 void dragInView(QGraphicsView* view, const QPointF& fromScene, const QPointF& toScene);
+
+// The same on any widget, between widget points.
+void dragInWidget(QWidget* widget, const QPoint& from, const QPoint& to);
 
 // A double click opens the cell's editor with its text selected; typing
 // replaces it and Return commits (real mouse and key events).

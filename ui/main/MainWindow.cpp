@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -28,9 +29,13 @@
 #include "model/Diagnostic.h"
 #include "modes/ModeEditor.h"
 #include "results/ArchitectureFileExport.h"
+#include "results/ArchitectureTableModel.h"
 #include "results/ArchitectureTablePanel.h"
 #include "results/ArchitectureViewPanel.h"
 #include "results/ComparisonPanel.h"
+#include "results/ExplanationPanel.h"
+#include "results/ExplorePanel.h"
+#include "results/MetricBrushes.h"
 #include "results/ParetoChart.h"
 #include "results/ResultsBanner.h"
 #include "results/TimeSeriesPanel.h"
@@ -62,6 +67,10 @@ MainWindow::MainWindow(QWidget* parent)
       view_(new ArchitectureViewPanel(results_, selection_)),
       pareto_(new ParetoChart(results_, selection_)),
       comparison_(new ComparisonPanel(results_, selection_)),
+      brushes_(new MetricBrushes(results_, this)),
+      explore_(new ExplorePanel(results_, brushes_, selection_)),
+      explanation_(new ExplanationPanel(results_, brushes_)),
+      chartTabs_(new QTabWidget),
       drawingTabs_(new QTabWidget),
       series_(new TimeSeriesPanel(results_, selection_)),
       banner_(new ResultsBanner),
@@ -82,7 +91,30 @@ MainWindow::MainWindow(QWidget* parent)
 
   auto* left = new QSplitter(Qt::Vertical);
   left->addWidget(table_);
-  left->addWidget(pareto_);
+  auto* paretoAndWhy = new QSplitter;
+  paretoAndWhy->addWidget(pareto_);
+  paretoAndWhy->addWidget(explanation_);
+  // The axis choices may be narrower than their longest metric name, so
+  // that the explanation beside the chart keeps room to be read.
+  for (QComboBox* axis : {pareto_->xAxisChoice(), pareto_->yAxisChoice()}) {
+    axis->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    axis->setMinimumContentsLength(10);
+  }
+  paretoAndWhy->setSizes({380, 380});
+  chartTabs_->addTab(paretoAndWhy, tr("Pareto Chart"));
+  chartTabs_->addTab(explore_, tr("All Metrics"));
+  chartTabs_->setTabToolTip(1, tr("Every metric on its own axis: drag on an axis to keep a range of it"));
+  chartTabs_->setDocumentMode(true);
+  left->addWidget(chartTabs_);
+  table_->proxy()->setBrushes(brushes_);
+  connect(brushes_, &MetricBrushes::changed, this, &MainWindow::showBrushes);
+  connect(explore_, &ExplorePanel::brushEdited, this,
+          [this] { document_->edit(tr("Brush Metrics"), [b = brushes_->toProject()](Project& p) { p.brushes = b; }); });
+  connect(explore_, &ExplorePanel::statusMessage, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  connect(document_, &ProjectDocument::projectChanged, this,
+          [this] { brushes_->setFromProject(document_->project().brushes); });
+  showBrushes();
   auto* right = new QSplitter(Qt::Vertical);
   drawingTabs_->addTab(view_, tr("Architecture"));
   drawingTabs_->addTab(comparison_, tr("Comparison"));
@@ -228,6 +260,9 @@ void MainWindow::buildMenus() {
       tr("Write the selected architecture as an SVG or PNG drawing (in the mode shown), Graphviz DOT, GraphML or "
          "a CSV line table (Ctrl+Shift+E)"));
   exportArchitecture_->setEnabled(false);
+  QAction* exportSelection =
+      file->addAction(tr("Export Brushed &Selection…"), explore_, &ExplorePanel::exportWithDialog);
+  exportSelection->setToolTip(tr("Write the architectures in every brushed range, with their metrics, as CSV"));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
   // Ctrl+Q everywhere: some platforms (Windows, offscreen) bind no quit key.
@@ -306,6 +341,14 @@ void MainWindow::buildMenus() {
     if (runner_->isRunning()) cancelStudy();
   });
   addAction(escape);
+}
+
+void MainWindow::showBrushes() {
+  pareto_->setShownRows([this](int row) { return brushes_->passes(row); });
+  // The comparison is between brushed architectures only.
+  if (selection_->compare() >= 0 &&
+      (!brushes_->passes(selection_->compare()) || !brushes_->passes(selection_->current())))
+    selection_->setCompare(-1);
 }
 
 void MainWindow::updateTitle() {
@@ -545,7 +588,7 @@ bool MainWindow::openStudyResults(const QString& dir) {
   }
   // The results are shown with the project they were computed for: the open
   // project gives way to it unless it is the same.
-  if (!(document_->project() == loaded.project)) {
+  if (!sameStudyInputs(document_->project(), loaded.project)) {
     if (!maybeSave()) return false;
     document_->startFrom(loaded.project);
   }
@@ -575,7 +618,7 @@ bool MainWindow::openStudyResults(const QString& dir) {
 }
 
 void MainWindow::closeResultsOfAnotherProject() {
-  if (results_->project() == document_->project()) return;
+  if (sameStudyInputs(results_->project(), document_->project())) return;
   if (runner_->isRunning()) {
     discardRun_ = true;
     runner_->cancel();
@@ -596,7 +639,7 @@ void MainWindow::updateResultsBanner() {
     banner_->hideBanner();
     return;
   }
-  if (!(results_->project() == document_->project())) {
+  if (!sameStudyInputs(results_->project(), document_->project())) {
     banner_->showOutOfDate(runner_->isRunning()
                                ? tr("the project changed after this study started; it runs on the project as it was.")
                                : tr("the project changed since they were computed; they show the project as it "

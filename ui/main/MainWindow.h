@@ -21,6 +21,9 @@ class ArchitectureTablePanel;
 class ArchitectureViewPanel;
 class ComparisonPanel;
 class ComponentLibraryEditor;
+class ExplanationPanel;
+class ExplorePanel;
+class MetricBrushes;
 class ModeEditor;
 class ParetoChart;
 class ProblemsPanel;
@@ -89,6 +92,15 @@ class MainWindow : public QMainWindow {
   ArchitectureViewPanel* architectureView() const { return view_; }
   ParetoChart* paretoChart() const { return pareto_; }
   ComparisonPanel* comparison() const { return comparison_; }
+  // The parallel-coordinates view of every metric and its brushes, which
+  // filter the table, the Pareto chart, the comparison and the explanation
+  // beside the chart; saved with the project.
+  ExplorePanel* explore() const { return explore_; }
+  MetricBrushes* brushes() const { return brushes_; }
+  ExplanationPanel* explanation() const { return explanation_; }
+  // The Pareto chart (with the explanation) and the parallel coordinates
+  // share the lower left.
+  QTabWidget* chartTabs() const { return chartTabs_; }
   // The architecture view and the comparison share the upper right.
   QTabWidget* drawingTabs() const { return drawingTabs_; }
   TimeSeriesPanel* timeSeries() const { return series_; }
@@ -129,6 +141,7 @@ class MainWindow : public QMainWindow {
   // Results of a project other than the one now open are closed, never shown.
   void closeResultsOfAnotherProject();
   void updateResultsBanner();
+  void showBrushes();
 
   ProjectDocument* document_;
   StudyRunner* runner_;
@@ -144,6 +157,10 @@ class MainWindow : public QMainWindow {
   ArchitectureViewPanel* view_;
   ParetoChart* pareto_;
   ComparisonPanel* comparison_;
+  MetricBrushes* brushes_;
+  ExplorePanel* explore_;
+  ExplanationPanel* explanation_;
+  QTabWidget* chartTabs_;
   QTabWidget* drawingTabs_;
   TimeSeriesPanel* series_;
   ResultsBanner* banner_;

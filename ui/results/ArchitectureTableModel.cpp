@@ -4,6 +4,7 @@
 #include <QColor>
 #include <limits>
 
+#include "results/MetricBrushes.h"
 #include "study/StudyResults.h"
 
 namespace tmsarch::ui {
@@ -150,9 +151,17 @@ void ArchitectureFilterProxy::setParetoOnly(bool on) {
   invalidateFilter();
 }
 
+void ArchitectureFilterProxy::setBrushes(const MetricBrushes* brushes) {
+  if (brushes_) disconnect(brushes_, nullptr, this, nullptr);
+  brushes_ = brushes;
+  if (brushes_) connect(brushes_, &MetricBrushes::changed, this, [this] { invalidateFilter(); });
+  invalidateFilter();
+}
+
 bool ArchitectureFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex&) const {
   const ArchitectureResult* r = results_->at(sourceRow);
   if (!r) return false;
+  if (brushes_ && !brushes_->passes(sourceRow)) return false;
   if (verifiedOnly_ && !r->verified) return false;
   if (paretoOnly_ && !r->pareto) return false;
   return id_.isEmpty() || QString::fromStdString(r->arch.id).contains(id_, Qt::CaseInsensitive);

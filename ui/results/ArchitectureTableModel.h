@@ -8,6 +8,7 @@
 
 namespace tmsarch::ui {
 
+class MetricBrushes;
 class StudyResults;
 
 // Every architecture of the study with its complexity and metrics, one row
@@ -45,8 +46,8 @@ class ArchitectureTableModel : public QAbstractTableModel {
   StudyResults* results_;
 };
 
-// Sorting by number and filtering by id text, "verified only" and "Pareto
-// only".
+// Sorting by number and filtering by id text, "verified only", "Pareto
+// only" and the brushed ranges of the parallel-coordinates view.
 class ArchitectureFilterProxy : public QSortFilterProxyModel {
   Q_OBJECT
  public:
@@ -54,6 +55,7 @@ class ArchitectureFilterProxy : public QSortFilterProxyModel {
   void setIdFilter(const QString& text);
   void setVerifiedOnly(bool on);
   void setParetoOnly(bool on);
+  void setBrushes(const MetricBrushes* brushes);  // filters again whenever they change
 
  protected:
   bool filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const override;
@@ -64,6 +66,7 @@ class ArchitectureFilterProxy : public QSortFilterProxyModel {
   QString id_;
   bool verifiedOnly_ = false;
   bool paretoOnly_ = false;
+  const MetricBrushes* brushes_ = nullptr;
 };
 
 }  // namespace tmsarch::ui

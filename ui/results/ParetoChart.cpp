@@ -131,6 +131,11 @@ void ParetoChart::setAxes(StudyMetric x, StudyMetric y) {
   rebuild();
 }
 
+void ParetoChart::setShownRows(std::function<bool(int)> shown) {
+  shown_ = std::move(shown);
+  rebuild();
+}
+
 void ParetoChart::rebuild() {
   const auto mx = static_cast<StudyMetric>(xChoice_->currentData().toInt());
   const auto my = static_cast<StudyMetric>(yChoice_->currentData().toInt());
@@ -138,7 +143,7 @@ void ParetoChart::rebuild() {
   points_.clear();
   for (int r = 0; r < results_->count(); ++r) {
     const auto x = results_->metric(r, mx), y = results_->metric(r, my);
-    if (x && y)
+    if (x && y && (!shown_ || shown_(r)))
       points_.push_back({r, *x, *y, r < static_cast<int>(front.size()) && front[static_cast<std::size_t>(r)]});
   }
   QVector<double> ax, ay, fx, fy;

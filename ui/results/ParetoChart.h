@@ -2,6 +2,7 @@
 
 #include <QPointF>
 #include <QWidget>
+#include <functional>
 #include <vector>
 
 #include "study/StudyMetrics.h"
@@ -31,6 +32,9 @@ class ParetoChart : public QWidget {
   ParetoChart(StudyResults* results, ArchitectureSelection* selection, QWidget* parent = nullptr);
 
   void setAxes(StudyMetric x, StudyMetric y);
+  // Only rows for which `shown` holds get a point (the brushed ones); all
+  // rows when it is empty.
+  void setShownRows(std::function<bool(int)> shown);
   QCustomPlot* plot() const { return plot_; }
   QComboBox* xAxisChoice() const { return xChoice_; }
   QComboBox* yAxisChoice() const { return yChoice_; }
@@ -68,6 +72,7 @@ class ParetoChart : public QWidget {
   QPushButton* fit_;
   std::vector<Point> points_;
   int highlighted_ = -1;
+  std::function<bool(int)> shown_;
 };
 
 }  // namespace tmsarch::ui

@@ -142,6 +142,9 @@ QString placeInUserWords(const Project& project, const std::string& where) {
   }
   if (head == QLatin1String("study"))
     return tr("Study settings") + (parts.size() > 1 ? QStringLiteral(", ") + keyInWords(parts[1]) : QString());
+  if (head == QLatin1String("brushes"))
+    return parts.size() > 1 ? tr("Brushed range %1 of the metrics view").arg(indexAt(parts, 1) + 1)
+                            : tr("Brushed ranges of the metrics view");
   return keyInWords(parts.join(QLatin1Char(' ')));
 }
 

@@ -1,0 +1,93 @@
+// Shows the views of the README's exploring screenshots one after the other
+// on a real X display, for a screen grabber to take (see
+// packaging/explore-screenshots.sh):
+//   explore_screenshots STUDY_DIR HANDSHAKE_DIR
+// For each view it writes HANDSHAKE_DIR/NAME.ready and waits for
+// HANDSHAKE_DIR/NAME.taken. STUDY_DIR is a finished `tmsarch-cli study --out`.
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QTabWidget>
+#include <QTest>
+
+#include "UiTestSupport.h"
+#include "document/ProjectDocument.h"
+#include "main/MainWindow.h"
+#include "results/ExplanationPanel.h"
+#include "results/ExplorePanel.h"
+#include "results/MetricBrushes.h"
+#include "results/ParallelCoordinatesView.h"
+#include "study/StudyResults.h"
+
+using namespace tmsarch;
+using namespace tmsarch::ui;
+
+namespace {
+
+bool handOver(const QDir& handshake, const QString& name) {
+  QTest::qWait(500);
+  QFile ready(handshake.filePath(name + QStringLiteral(".ready")));
+  if (!ready.open(QIODevice::WriteOnly)) return false;
+  ready.close();
+  qInfo("ready: %s", qPrintable(name));
+  for (int i = 0; i < 1200; ++i) {
+    if (QFile::exists(handshake.filePath(name + QStringLiteral(".taken")))) return true;
+    QTest::qWait(100);
+  }
+  return false;
+}
+
+// A real drag on the axis of `metric`, from value `from` to value `to`.
+void brush(ParallelCoordinatesView* view, StudyMetric metric, double from, double to) {
+  for (int a = 0; a < static_cast<int>(view->axes().size()); ++a)
+    if (view->axes()[static_cast<std::size_t>(a)] == metric) {
+      const auto at = [&](double v) { return QPointF(view->axisX(a), *view->valueY(a, v)).toPoint(); };
+      test::dragInWidget(view, at(from), at(to));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  test::isolateSettings();
+  if (argc < 3) {
+    qCritical("usage: explore_screenshots STUDY_DIR HANDSHAKE_DIR");
+    return 2;
+  }
+  const QString study = QString::fromLocal8Bit(argv[1]);
+  const QDir handshake(QString::fromLocal8Bit(argv[2]));
+  MainWindow w;
+  w.setQuietErrors(true);
+  w.move(0, 0);
+  w.resize(1280, 800);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  if (!w.openStudyResults(study)) return 1;
+  w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+
+  // The explanation of the Pareto set beside the chart.
+  w.chartTabs()->setCurrentIndex(0);
+  if (!handOver(handshake, QStringLiteral("explanation"))) return 1;
+
+  // Two brushes drawn with the mouse: the lower half of the complexity
+  // factor and the better two thirds of the objective.
+  w.chartTabs()->setCurrentWidget(w.explore());
+  QTest::qWait(300);
+  ParallelCoordinatesView* view = w.explore()->view();
+  for (StudyMetric m : {StudyMetric::ComplexityFactor, StudyMetric::Objective}) {
+    for (int a = 0; a < static_cast<int>(view->axes().size()); ++a) {
+      if (view->axes()[static_cast<std::size_t>(a)] != m) continue;
+      const auto [lo, hi] = *view->axisRange(a);
+      brush(view, m, lo, lo + (m == StudyMetric::Objective ? 0.66 : 0.5) * (hi - lo));
+    }
+  }
+  if (!handOver(handshake, QStringLiteral("parallel-coordinates"))) return 1;
+
+  // The explanation of the brushed set.
+  w.chartTabs()->setCurrentIndex(0);
+  for (int i = 0; i < 50 && w.explanation()->isPending(); ++i) QTest::qWait(100);
+  if (!handOver(handshake, QStringLiteral("explanation-brushed"))) return 1;
+  w.document()->undoStack()->setClean();
+  return 0;
+}

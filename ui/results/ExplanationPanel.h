@@ -1,0 +1,56 @@
+#pragma once
+
+#include <QWidget>
+#include <memory>
+
+class QLabel;
+class QTableWidget;
+class QTimer;
+
+namespace tmsarch {
+struct FrontExplanation;
+}
+
+namespace tmsarch::ui {
+
+class MetricBrushes;
+class StudyResults;
+
+// Beside the Pareto chart: which structural features set the Pareto
+// architectures apart, or, while a brush is active, the brushed ones
+// (docs/method.md#explaining-the-front). The same explanation as the report
+// and `tmsarch-cli explain` (explainFront): the plain-words rule, what every
+// member shares, the held-out accuracy of the tree, its rules and the
+// features ranked by permutation importance.
+class ExplanationPanel : public QWidget {
+  Q_OBJECT
+ public:
+  ExplanationPanel(StudyResults* results, MetricBrushes* brushes, QWidget* parent = nullptr);
+  ~ExplanationPanel() override;
+
+  QLabel* title() const { return title_; }
+  QLabel* summary() const { return summary_; }
+  QLabel* accuracy() const { return accuracy_; }
+  QTableWidget* rules() const { return rules_; }
+  QTableWidget* ranking() const { return ranking_; }
+  // The explanation shown; null before a study has finished or when the
+  // brushes hold no verified architecture.
+  const FrontExplanation* explanation() const { return explanation_.get(); }
+  // Explains again now (brush changes are gathered for a moment first, so
+  // that a drag does not explain at every step).
+  void refresh();
+  bool isPending() const;
+
+ private:
+  StudyResults* results_;
+  MetricBrushes* brushes_;
+  QLabel* title_;
+  QLabel* summary_;
+  QLabel* accuracy_;
+  QTableWidget* rules_;
+  QTableWidget* ranking_;
+  QTimer* pending_;
+  std::unique_ptr<FrontExplanation> explanation_;
+};
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,82 @@
+#include "results/ExplorePanel.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "results/MetricBrushes.h"
+#include "results/ParallelCoordinatesView.h"
+#include "results/SelectionExport.h"
+#include "study/StudyResults.h"
+
+namespace tmsarch::ui {
+
+ExplorePanel::ExplorePanel(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
+                           QWidget* parent)
+    : QWidget(parent),
+      results_(results),
+      brushes_(brushes),
+      view_(new ParallelCoordinatesView(results, brushes, selection)),
+      summary_(new QLabel),
+      clear_(new QPushButton(tr("C&lear Brushes"))),
+      export_(new QPushButton(tr("E&xport Selection…"))) {
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  clear_->setToolTip(tr("Remove every brushed range: all architectures are shown again"));
+  export_->setToolTip(tr("Write the architectures that pass every brush, with all their metrics, as CSV"));
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(summary_, 1);
+  bar->addWidget(clear_);
+  bar->addWidget(export_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(bar);
+  layout->addWidget(view_, 1);
+  connect(view_, &ParallelCoordinatesView::brushEdited, this, &ExplorePanel::brushEdited);
+  connect(clear_, &QPushButton::clicked, this, [this] {
+    if (!brushes_->active()) return;
+    brushes_->clearAll();
+    emit brushEdited();
+  });
+  connect(export_, &QPushButton::clicked, this, &ExplorePanel::exportWithDialog);
+  connect(brushes_, &MetricBrushes::changed, this, &ExplorePanel::updateSummary);
+  connect(results_, &StudyResults::reset, this, &ExplorePanel::updateSummary);
+  connect(results_, &StudyResults::architectureAdded, this, &ExplorePanel::updateSummary);
+  updateSummary();
+}
+
+void ExplorePanel::updateSummary() {
+  const int shown = static_cast<int>(brushes_->passingRows().size());
+  clear_->setEnabled(brushes_->active());
+  export_->setEnabled(shown > 0);
+  if (!brushes_->active()) {
+    summary_->setText(tr("All %1 architecture(s); drag up or down on an axis to keep a range.").arg(results_->count()));
+    return;
+  }
+  summary_->setText(tr("<b>%1 of %2 architecture(s)</b> in every brushed range: %3")
+                        .arg(shown)
+                        .arg(results_->count())
+                        .arg(brushes_->summary().toHtmlEscaped()));
+}
+
+bool ExplorePanel::exportSelection(const QString& path) {
+  QString error;
+  const std::vector<int> rows = brushes_->passingRows();
+  if (!writeSelectionCsv(*results_, rows, path, &error)) {
+    emit statusMessage(error);
+    return false;
+  }
+  emit statusMessage(tr("%1 architecture(s) written to %2").arg(rows.size()).arg(path));
+  return true;
+}
+
+void ExplorePanel::exportWithDialog() {
+  const QString path = chooser_ ? chooser_()
+                                : QFileDialog::getSaveFileName(this, tr("Export Selection"),
+                                                               QStringLiteral("selection.csv"), tr("CSV (*.csv)"));
+  if (!path.isEmpty()) exportSelection(path);
+}
+
+}  // namespace tmsarch::ui

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "study/StudyMetrics.h"
+
+namespace tmsarch::ui {
+
+class ArchitectureSelection;
+class MetricBrushes;
+class StudyResults;
+
+// Every metric of the study on its own vertical axis, lower values at the
+// bottom (all are minimised), one polyline per architecture; the Pareto ones
+// green, those outside the brushes faint (docs/method.md#exploring-the-metrics).
+// Dragging vertically on an axis brushes a range, dragging inside a brush
+// moves it, a click on the axis off the brush clears it. The brushed range is
+// written under its axis with the unit. brushEdited() tells when a drag or a
+// click has ended, so that the range can be recorded once, not per pixel.
+class ParallelCoordinatesView : public QWidget {
+  Q_OBJECT
+ public:
+  ParallelCoordinatesView(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
+                          QWidget* parent = nullptr);
+
+  const std::vector<StudyMetric>& axes() const { return axes_; }
+  // Widget x of an axis, and the widget y of a value on it (nullopt when the
+  // axis has no data).
+  double axisX(int axis) const;
+  std::optional<double> valueY(int axis, double value) const;
+  std::optional<double> valueAt(int axis, double y) const;  // inverse of valueY
+  // Data range of an axis over every architecture with a value.
+  std::optional<std::pair<double, double>> axisRange(int axis) const;
+  // Text under an axis: its brushed range with the unit, empty when none.
+  QString brushText(int axis) const;
+
+  QSize sizeHint() const override { return {760, 300}; }
+  QSize minimumSizeHint() const override { return {420, 220}; }
+
+ signals:
+  void brushEdited();
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
+ private:
+  void recomputeRanges();
+  int axisNear(double x) const;
+  double plotTop() const;
+  double plotBottom() const;
+
+  enum class Drag { None, Create, Move };
+
+  StudyResults* results_;
+  MetricBrushes* brushes_;
+  ArchitectureSelection* selection_;
+  std::vector<StudyMetric> axes_;
+  std::vector<std::optional<std::pair<double, double>>> ranges_;
+  Drag drag_ = Drag::None;
+  int dragAxis_ = -1;
+  double pressY_ = 0;
+  double moved_ = 0;                  // largest distance from the press, px
+  double moveMin_ = 0, moveMax_ = 0;  // the brush being moved, at the press
+};
+
+}  // namespace tmsarch::ui
