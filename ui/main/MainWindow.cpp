@@ -100,6 +100,8 @@ MainWindow::MainWindow(QWidget* parent)
     axis->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     axis->setMinimumContentsLength(10);
   }
+  // Its own wrapped text must not widen the window past a 1024-pixel screen.
+  explanation_->setMinimumWidth(1);
   paretoAndWhy->setSizes({380, 380});
   chartTabs_->addTab(paretoAndWhy, tr("Pareto Chart"));
   chartTabs_->addTab(explore_, tr("All Metrics"));
