@@ -41,6 +41,7 @@ class ProjectValidator {
   void checkParameters();
   void checkStudy();
   void checkUncertainty();
+  void checkBrushes();
 
   bool edgesUsable(std::size_t modeIndex) const;  // every edge joins two different known components
 

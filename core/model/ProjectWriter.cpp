@@ -149,6 +149,13 @@ std::string serializeProject(const Project& p) {
   // Written only when it differs from the defaults, so that a project
   // without a robust front reads and writes as it did before the section.
   if (p.uncertainty != UncertaintySettings{}) o["uncertainty"] = writeUncertainty(p.uncertainty);
+  // Written only when there are any, so that a project never brushed reads
+  // and writes as it did before brushes were saved.
+  if (!p.brushes.empty()) {
+    ojson brushes = ojson::array();
+    for (const MetricBrush& b : p.brushes) brushes.push_back({{"metric", b.metric}, {"min", b.min}, {"max", b.max}});
+    o["brushes"] = brushes;
+  }
   // Text typed into the GUI is valid UTF-8; anything else is replaced rather
   // than making the save throw.
   return o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
