@@ -320,6 +320,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
       journal.emplace(file, contents.validBytes);
       err << "resume: " << finished.size() << " architectures already simulated\n";
     }
+    if (dir) prepareTimeSeriesFolder(dir->staging());
   } catch (const InputError& e) {
     printDiagnostics(e, err);
     return kExitBadInput;
@@ -349,6 +350,20 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
         journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());
       }
     };
+  // Each series goes to its file as soon as it is simulated, so the study
+  // holds metrics only (docs/method.md#files); the first file that cannot
+  // be written fails the run as any other write would.
+  std::mutex seriesMutex;
+  std::optional<InputError> seriesError;
+  if (dir)
+    options.seriesSink = [&](const std::string& archId, const ScenarioResult& run) {
+      try {
+        writeTimeSeriesFile(dir->staging(), archId, run);
+      } catch (const InputError& e) {
+        std::lock_guard lock(seriesMutex);
+        if (!seriesError) seriesError = e;
+      }
+    };
   if (hooks.beforeStudy && !hooks.beforeStudy()) return kExitBadInput;
   const auto start = std::chrono::steady_clock::now();
   StudyResult study;
@@ -359,6 +374,11 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     return kExitBadInput;
   }
   if (study.cancelled || interrupt.interrupted()) return cancelledExit(err);
+  if (seriesError) {
+    printDiagnostics(underTarget(*seriesError, *dir), err);
+    err << "tmsarch-cli study: " << dir->target() << " was not written (an earlier study there is unchanged)\n";
+    return kExitBadInput;
+  }
   if (!journalError.empty())
     err << "warning: " << journalError
         << "\nwarning: the journal stopped there; a resumed run would simulate the later architectures again\n";

@@ -334,6 +334,32 @@ std::string timeSeriesFileName(const std::string& archId, const std::string& sce
   return name + ".csv";
 }
 
+void writeTimeSeriesFile(const std::string& dir, const std::string& archId, const ScenarioResult& run) {
+  const std::filesystem::path file =
+      std::filesystem::path(dir) / "timeseries" / timeSeriesFileName(archId, run.scenario);
+  writeFileAtomically(file.string(), timeSeriesCsv(run.series));
+}
+
+void prepareTimeSeriesFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(dir) / "timeseries";
+  ensureDirectory(folder);
+  // writeFileAtomically writes "<file>.tmp-save" and renames it: one left
+  // over was cut short by a kill.
+  const std::string leftover = ".tmp-save";
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > leftover.size() && name.compare(name.size() - leftover.size(), leftover.size(), leftover) == 0) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+  if (ec)
+    throw InputError(Diagnostic{folder.string(), "", "cannot read the folder: " + ec.message(),
+                                "choose an output directory you can read and write"});
+}
+
 void writeStudyFiles(const Project& project, const StudyResult& study, const std::string& dir, int threads,
                      const CancelFlag* cancel) {
   namespace fs = std::filesystem;
@@ -357,9 +383,7 @@ void writeStudyFiles(const Project& project, const StudyResult& study, const std
       runs.size(), threads,
       [&](std::size_t i) {
         try {
-          writeFileAtomically(
-              (root / "timeseries" / timeSeriesFileName(runs[i].first->arch.id, runs[i].second->scenario)).string(),
-              timeSeriesCsv(runs[i].second->series));
+          writeTimeSeriesFile(dir, runs[i].first->arch.id, *runs[i].second);
         } catch (...) {
           std::lock_guard lock(mutex);
           if (!failure) failure = std::current_exception();

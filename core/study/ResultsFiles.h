@@ -36,9 +36,21 @@ std::string serializeRunInfo(const StudyResult& study);
 // "arch-001_fixed-mode-3.csv": file-name safe.
 std::string timeSeriesFileName(const std::string& archId, const std::string& scenario);
 
+// Writes one run's series to DIR/timeseries/<arch>_<scenario>.csv
+// atomically: the file writeStudyFiles writes for it, so that a study can
+// stream its series as they are simulated (StudyOptions::seriesSink).
+// Throws InputError naming the path when it cannot be written.
+void writeTimeSeriesFile(const std::string& dir, const std::string& archId, const ScenarioResult& run);
+
+// Creates DIR/timeseries for streamed series and removes the half-written
+// temporary files a killed run left there, so that a resumed run's folder
+// holds only finished files. Throws InputError naming the folder.
+void prepareTimeSeriesFolder(const std::string& dir);
+
 // Writes DIR/architectures/<id>.json, DIR/results.json, DIR/results.csv,
 // DIR/project.json (the project as run), DIR/timeseries/<arch>_<scenario>.csv
-// and, last, DIR/run.json with "complete": true, each atomically.
+// and, last, DIR/run.json with "complete": true, each atomically. Only the
+// series the results still hold are written (none when they were streamed).
 // Throws InputError naming the path when a file cannot be written. The time
 // series are written by `threads` workers; once `cancel` is set no further
 // series is started (the caller discards the folder).

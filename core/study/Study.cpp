@@ -123,10 +123,11 @@ EnumerationOptions enumerationOptionsFor(const StudySettings& settings, int thre
   return eo;
 }
 
-// Valves (which set the complexity), verification and the plant of one
-// architecture.
-void prepareArchitecture(const StudyStages& stages, const Project& project, ArchitectureResult& result,
-                         std::unique_ptr<PlantNetwork>& plant) {
+// Valves (which set the complexity), verification and a plant built once
+// to prove it can be. The plant is not kept: each simulation pass builds it
+// again (a small cost beside a simulation), so that memory does not grow
+// with the architectures (docs/method.md#files).
+void prepareArchitecture(const StudyStages& stages, const Project& project, ArchitectureResult& result) {
   try {
     stages.placeValves(project, result.arch);
   } catch (const std::exception& e) {
@@ -141,7 +142,7 @@ void prepareArchitecture(const StudyStages& stages, const Project& project, Arch
   }
   if (!result.verification.ok()) return;
   try {
-    plant = std::make_unique<PlantNetwork>(stages.buildPlant(project, result.arch));
+    stages.buildPlant(project, result.arch);
   } catch (const std::exception& e) {
     result.error = "plant building failed: " + describe(e);
     return;
@@ -202,6 +203,17 @@ std::vector<std::string> names(const std::vector<ScenarioResult>& runs) {
   return out;
 }
 
+// Hands every series of `runs` to the sink, if there is one, and keeps
+// only the metrics.
+void streamSeries(const StudyOptions& options, const std::string& archId, std::vector<ScenarioResult>& runs) {
+  if (!options.seriesSink) return;
+  for (ScenarioResult& run : runs) {
+    if (run.series.empty()) continue;
+    options.seriesSink(archId, run);
+    run.series = {};
+  }
+}
+
 std::vector<ScenarioResult> pick(const std::vector<ScenarioResult>& runs, const std::vector<std::size_t>& which) {
   std::vector<ScenarioResult> out;
   for (std::size_t s : which) out.push_back(runs[s]);
@@ -217,7 +229,6 @@ struct SimulationPass {
   const Project& project;
   const StudyOptions& options;
   StudyResult& study;
-  std::vector<std::unique_ptr<PlantNetwork>>& plants;
   const std::vector<CycleSource>& cycles;
   const std::vector<int>& sourceOfScenario;
   Reporter& reporter;
@@ -233,6 +244,15 @@ struct SimulationPass {
     SimulateArchitecture simulateOne = [&](std::size_t a) {
       const ArchitectureResult& r = study.architectures[a];
       std::vector<ScenarioResult> runs;
+      std::unique_ptr<PlantNetwork> plant;
+      std::string plantError;
+      if (!cancelled(cancel)) {
+        try {
+          plant = std::make_unique<PlantNetwork>(stages.buildPlant(project, r.arch));
+        } catch (const std::exception& e) {
+          plantError = "plant building failed: " + describe(e);
+        }
+      }
       for (std::size_t s : which) {
         const Scenario& scenario = project.scenarios[s];
         const CycleSource& source = cycles[sourceOfScenario[s]];
@@ -243,23 +263,29 @@ struct SimulationPass {
         ScenarioResult result;
         if (!source.error.empty()) {
           result = notRun(scenario, source.error);
+        } else if (!plant) {
+          result = notRun(scenario, plantError);
         } else {
           try {
-            result = stages.simulate(project, r.arch, *plants[a], scenario, *source.cycle, cancel);
+            result = stages.simulate(project, r.arch, *plant, scenario, *source.cycle, cancel);
           } catch (const std::exception& e) {
             result = notRun(scenario, "simulation failed: " + describe(e));
           }
           result.scenario = scenario.name;
           result.kind = scenario.kind;
-          trimSeries(result.series, *plants[a], options.timeSeries);
+          trimSeries(result.series, *plant, options.timeSeries);
         }
         runs.push_back(std::move(result));
         reporter.progress(stage, ++simulated, taskCount, r.arch.id + " " + scenario.name);
       }
+      // Cancelled runs are not final: their series go nowhere.
+      if (!cancelled(cancel)) streamSeries(options, r.arch.id, runs);
       return runs;
     };
     StoreArchitecture store = [&](std::size_t a, std::vector<ScenarioResult>&& runs) {
       ArchitectureResult& r = study.architectures[a];
+      // Runs simulated in another process arrive with their series.
+      if (!cancelled(cancel)) streamSeries(options, r.arch.id, runs);
       if (merge) {
         std::vector<ScenarioResult> all;
         std::size_t next = 0, fromRuns = 0;
@@ -330,14 +356,13 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
 
   // 2. Valves, complexity, verification, plant: one task per architecture.
   start = Clock::now();
-  std::vector<std::unique_ptr<PlantNetwork>> plants(archCount);
   std::atomic<std::int64_t> prepared{0};
   reporter.progress("verify", 0, static_cast<std::int64_t>(archCount));
   parallelFor(
       archCount, study.threads,
       [&](std::size_t a) {
         ArchitectureResult& r = study.architectures[a];
-        prepareArchitecture(stages, project, r, plants[a]);
+        prepareArchitecture(stages, project, r);
         reporter.progress("verify", ++prepared, static_cast<std::int64_t>(archCount), r.arch.id);
         if (!r.verified) reporter.done(r);
       },
@@ -367,10 +392,13 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   std::vector<std::optional<std::vector<ScenarioResult>>> previous(archCount);
   if (options.previousRuns)
     for (std::size_t a = 0; a < archCount; ++a)
-      if (study.architectures[a].verified) previous[a] = options.previousRuns(study.architectures[a]);
+      if (study.architectures[a].verified) {
+        previous[a] = options.previousRuns(study.architectures[a]);
+        if (previous[a]) streamSeries(options, study.architectures[a].arch.id, *previous[a]);
+      }
   LocalSimulationBackend local(study.threads);
   SimulationBackend& backend = options.simulation ? *options.simulation : local;
-  SimulationPass pass{stages, project, options, study, plants, cycles, sourceOfScenario, reporter, backend, cancel};
+  SimulationPass pass{stages, project, options, study, cycles, sourceOfScenario, reporter, backend, cancel};
 
   if (screen <= 0) {
     std::vector<std::size_t> pending;

@@ -49,6 +49,13 @@ struct StudyOptions {
   // not simulated and not reported through StudyCallbacks::architectureDone
   // again.
   std::function<std::optional<std::vector<ScenarioResult>>(const ArchitectureResult&)> previousRuns;
+  // Where each run's time series goes as soon as it is simulated (the CLI:
+  // DIR/timeseries), before the architecture is reported done. When set,
+  // the study keeps no series: its results hold metrics only, so memory does
+  // not grow with the series of every architecture (docs/method.md#files).
+  // Called from worker threads at once and must not throw (a failure is the
+  // sink's to record). Null: the series stay in the results.
+  std::function<void(const std::string& archId, const ScenarioResult& run)> seriesSink;
 };
 
 // How far an architecture got in a screened study (docs/method.md#screening).

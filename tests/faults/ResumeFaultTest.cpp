@@ -74,6 +74,10 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultsWithoutRedoingFinishedWork
     const char head[] = "TMJ1\x40\0\0\0\0\0\0\0partial";  // promises 64 bytes, holds 7
     torn.write(head, sizeof head - 1);
   }
+  // The series are written as the architectures finish: some are there, and
+  // a kill in the middle of one leaves its temporary file.
+  EXPECT_FALSE(fs::is_empty(staging + "/timeseries"));
+  std::ofstream(staging + "/timeseries/arch-999_dynamic.csv.tmp-save") << "time_s\n0";
 
   const Finished resumed = runCli({"study", "--resume", dir});
   ASSERT_LE(resumed.code, 1) << resumed.err;
@@ -92,6 +96,10 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultsWithoutRedoingFinishedWork
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
   EXPECT_EQ(a, b);
+  // And the same bytes in every time series.
+  for (const auto& e : fs::directory_iterator(scratch / "whole/timeseries"))
+    EXPECT_EQ(readText(dir + "/timeseries/" + e.path().filename().string()), readText(e.path().string()))
+        << e.path().filename();
 }
 
 TEST(Resume, NothingToResumeIsAClearError) {

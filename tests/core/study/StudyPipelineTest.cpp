@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -432,6 +436,161 @@ TEST(StudyPipeline, ScreenedRunResumedFromItsRecordsFinishesTheSame) {
     for (const auto& [id, runs] : journal) spared += static_cast<int>(runs.size());
     EXPECT_EQ(calls.load(), uninterrupted - spared);
   }
+}
+
+}  // namespace
+}  // namespace tmsarch
+
+// ---- streamed time series (docs/method.md#files) -------------------------------------
+
+namespace tmsarch {
+namespace {
+
+// What a sink received, by (architecture, scenario).
+struct SeriesCollector {
+  std::mutex mutex;
+  std::map<std::pair<std::string, std::string>, TimeSeries> series;
+  int repeated = 0;  // a run handed over twice
+  std::function<void(const std::string&, const ScenarioResult&)> sink() {
+    return [this](const std::string& id, const ScenarioResult& run) {
+      std::lock_guard lock(mutex);
+      repeated += !series.emplace(std::make_pair(id, run.scenario), run.series).second;
+    };
+  }
+};
+
+void expectSameSeries(const TimeSeries& got, const TimeSeries& expected) {
+  ASSERT_EQ(got.columns.size(), expected.columns.size());
+  for (std::size_t c = 0; c < got.columns.size(); ++c) EXPECT_EQ(got.columns[c].header, expected.columns[c].header);
+  EXPECT_EQ(got.rows, expected.rows);
+}
+
+// Every series the study would hold went to the sink once, and what the
+// study holds afterwards (and reported on the way) is metrics only, equal
+// to the study that kept its series.
+void expectStreamedEqualsHeld(const StudyResult& whole, const StudyResult& lean, const SeriesCollector& collector) {
+  EXPECT_EQ(serializeStudyResults(project(), lean), serializeStudyResults(project(), whole));
+  EXPECT_EQ(studyResultsCsv(project(), lean), studyResultsCsv(project(), whole));
+  std::size_t held = 0;
+  for (const ArchitectureResult& r : whole.architectures)
+    for (const ScenarioResult& s : r.scenarios) {
+      if (s.series.empty()) continue;
+      ++held;
+      auto it = collector.series.find({r.arch.id, s.scenario});
+      ASSERT_NE(it, collector.series.end()) << r.arch.id << " " << s.scenario;
+      expectSameSeries(it->second, s.series);
+    }
+  EXPECT_GT(held, 0u);
+  EXPECT_EQ(collector.series.size(), held);
+  EXPECT_EQ(collector.repeated, 0);
+  for (const ArchitectureResult& r : lean.architectures)
+    for (const ScenarioResult& s : r.scenarios) EXPECT_TRUE(s.series.empty()) << r.arch.id << " " << s.scenario;
+}
+
+TEST(StudyPipeline, StreamedSeriesLeaveOnlyMetricsInTheResults) {
+  for (int screen : {0, 3}) {
+    SCOPED_TRACE(screen);
+    FakeStageConfig config;
+    config.architectures = 9;
+    config.unverified = {"arch-004"};
+    StudyOptions options;
+    options.screen = screen;
+    options.threads = 2;
+    const StudyResult whole = runStudyWith(spreadStages(config), project(), options, {}, nullptr);
+    SeriesCollector collector;
+    StudyOptions streamed = options;
+    streamed.seriesSink = collector.sink();
+    int reportedWithSeries = 0;
+    StudyCallbacks callbacks;
+    callbacks.architectureDone = [&](const ArchitectureResult& r) {
+      for (const ScenarioResult& s : r.scenarios) reportedWithSeries += !s.series.empty();
+    };
+    const StudyResult lean = runStudyWith(spreadStages(config), project(), streamed, callbacks, nullptr);
+    expectStreamedEqualsHeld(whole, lean, collector);
+    // The journal (architectureDone) records no series either.
+    EXPECT_EQ(reportedWithSeries, 0);
+  }
+}
+
+// Runs another process simulated reach the study with their series; records
+// of a resumed run may hold theirs: both go to the sink, not into memory.
+TEST(StudyPipeline, SeriesFromAnotherBackendAndFromEarlierRunsAreStreamedToo) {
+  FakeStageConfig config;
+  config.architectures = 5;
+  const StudyResult whole = runStudyWith(fakeStages(config), project(), {}, {}, nullptr);
+
+  ReversingBackend backend;
+  SeriesCollector fromBackend;
+  StudyOptions options;
+  options.simulation = &backend;
+  options.seriesSink = fromBackend.sink();
+  expectStreamedEqualsHeld(whole, runStudyWith(fakeStages(config), project(), options, {}, nullptr), fromBackend);
+
+  SeriesCollector fromRecords;
+  StudyOptions resumed;
+  resumed.seriesSink = fromRecords.sink();
+  resumed.previousRuns = [&](const ArchitectureResult& r) -> std::optional<std::vector<ScenarioResult>> {
+    if (r.arch.id == "arch-002" || r.arch.id == "arch-005")
+      return whole.architectures[testing::fakeIndex(r.arch.id) - 1].scenarios;
+    return std::nullopt;
+  };
+  expectStreamedEqualsHeld(whole, runStudyWith(fakeStages(config), project(), resumed, {}, nullptr), fromRecords);
+}
+
+std::map<std::string, std::string> filesUnder(const std::filesystem::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    files[std::filesystem::relative(e.path(), root).string()] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return files;
+}
+
+// The study folder written from streamed series is the one written from
+// held series, byte for byte (run.json aside: it holds the timings).
+TEST(StudyPipeline, StreamedSeriesFilesEqualTheFilesOfHeldSeries) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("tmsarch-streamed-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  FakeStageConfig config;
+  config.architectures = 6;
+  config.unverified = {"arch-002"};
+  StudyOptions options;
+  options.screen = 2;
+  const StudyResult whole = runStudyWith(spreadStages(config), project(), options, {}, nullptr);
+  writeStudyFiles(project(), whole, (root / "held").string());
+
+  const std::string lean = (root / "streamed").string();
+  prepareTimeSeriesFolder(lean);
+  options.seriesSink = [&](const std::string& id, const ScenarioResult& run) { writeTimeSeriesFile(lean, id, run); };
+  writeStudyFiles(project(), runStudyWith(spreadStages(config), project(), options, {}, nullptr), lean);
+
+  std::map<std::string, std::string> held = filesUnder(root / "held"), streamed = filesUnder(lean);
+  held.erase("run.json");
+  streamed.erase("run.json");
+  EXPECT_GT(std::count_if(held.begin(), held.end(), [](const auto& f) { return f.first.rfind("timeseries/", 0) == 0; }),
+            6);
+  EXPECT_EQ(streamed, held);
+  fs::remove_all(root);
+}
+
+// A killed run can leave a half-written series beside the finished ones.
+TEST(StudyPipeline, PreparingTheSeriesFolderRemovesHalfWrittenFilesOnly) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("tmsarch-series-folder-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "timeseries");
+  std::ofstream(root / "timeseries" / "arch-001_heat.csv") << "time_s\n0\n";
+  std::ofstream(root / "timeseries" / "arch-002_heat.csv.tmp-save") << "time_s\n";
+  prepareTimeSeriesFolder(root.string());
+  EXPECT_TRUE(fs::exists(root / "timeseries" / "arch-001_heat.csv"));
+  EXPECT_FALSE(fs::exists(root / "timeseries" / "arch-002_heat.csv.tmp-save"));
+  fs::remove_all(root);
+  prepareTimeSeriesFolder(root.string());  // creates it when missing
+  EXPECT_TRUE(fs::is_directory(root / "timeseries"));
+  fs::remove_all(root);
 }
 
 }  // namespace
