@@ -7,7 +7,7 @@ target_link_libraries(valves_bench PRIVATE tmsarch_verify tmsarch_valves tmsarch
                       benchmark::benchmark tmsarch_warnings)
 add_executable(enumerate_bench EnumerateBench.cpp)
 target_link_libraries(enumerate_bench PRIVATE tmsarch_enumerate benchmark::benchmark tmsarch_warnings)
-add_executable(study_bench StudyBench.cpp)
+add_executable(study_bench StudyBench.cpp StudyScaleBench.cpp)
 target_link_libraries(study_bench PRIVATE tmsarch_study benchmark::benchmark tmsarch_warnings)
 if(TARGET tmsarch_report)
   target_link_libraries(study_bench PRIVATE tmsarch_report)
