@@ -9,6 +9,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
 #include <QWheelEvent>
@@ -17,6 +18,7 @@
 #include "document/ProjectDocument.h"
 #include "main/MainWindow.h"
 #include "model/ProjectFile.h"
+#include "results/DiscoveryPanel.h"
 #include "results/ParetoChart.h"
 #include "results/ResultsBanner.h"
 #include "scenarios/ScenarioEditor.h"
@@ -119,6 +121,53 @@ class ResultsTest : public QObject {
     const QRect data = chart->plot()->axisRect()->rect();
     QVERIFY(!legend.intersects(data));
     for (int r : chart->plottedRows()) QVERIFY(data.contains(chart->pointPixel(r)->toPoint()));
+  }
+
+  // 35 sequences found the 20 architectures: 10 once, 5 twice, 5 three
+  // times, so Chao1 = 20 + 10^2 / (2 * 5) = 30 and the sample has seen 66.7 %.
+  void discoveryTabShowsTheCurveAndTheChao1Estimate() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    auto* panel = w.findChild<DiscoveryPanel*>();
+    QVERIFY(panel);
+    QVERIFY(!panel->estimateShown());
+    StudyResult study = handMadeStudy(w.document()->project());
+    study.enumeration.discovery = {{5, 5}, {15, 12}, {25, 17}, {35, 20}};
+    study.enumeration.sequencesExplored = 35;
+    study.enumeration.timesFound.assign(20, 1);
+    for (int k = 10; k < 15; ++k) study.enumeration.timesFound[k] = 2;
+    for (int k = 15; k < 20; ++k) study.enumeration.timesFound[k] = 3;
+    showResults(w, study);
+
+    // The tab is reached with the mouse like any other.
+    auto* tabs = qobject_cast<QTabWidget*>(panel->parentWidget()->parentWidget());
+    QVERIFY(tabs);
+    const int index = tabs->indexOf(panel);
+    QCOMPARE(tabs->tabText(index), QString("Discovery"));
+    QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(index).center());
+    QCOMPARE(tabs->currentWidget(), panel);
+
+    QCPGraph* curve = panel->plot()->graph(0);
+    QCOMPARE(curve->dataCount(), 4);
+    QCOMPARE(curve->data()->at(3)->key, 35.0);
+    QCOMPARE(curve->data()->at(3)->value, 20.0);
+    QVERIFY(panel->estimateShown());
+    const QString text = panel->coverageText();
+    QVERIFY2(text.contains("20 distinct architectures from 35 sampled sequences (10 found once, 5 twice)"),
+             qPrintable(text));
+    QVERIFY2(text.contains("Chao1 estimates 30 architectures"), qPrintable(text));
+    QVERIFY2(text.contains("about 66.7 % of them"), qPrintable(text));
+    // The level line and the axis leave room for the estimate.
+    QVERIFY(panel->plot()->yAxis->range().upper > 30);
+
+    // Started over: nothing until the next study finishes.
+    w.results()->begin(w.document()->project());
+    QCOMPARE(curve->dataCount(), 0);
+    QVERIFY(!panel->estimateShown());
   }
 
   void wheelZoomsAndFitShowsEverythingAgain() {

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
@@ -120,6 +121,20 @@ class StudyTest : public QObject {
     QCOMPARE(w.paretoChart()->frontRows(), studyFront);
     // The window starts on the first Pareto architecture.
     QCOMPARE(w.selection()->current(), studyFront.front());
+  }
+
+  // A screened study reports a "screen" stage: its row is titled like the
+  // others, with a capital.
+  void screenStageIsTitledLikeTheOthers() {
+    StudyProgressPanel panel;
+    panel.setStageProgress("screen", 3, 10, "arch-003 dynamic");
+    QVERIFY(panel.bar("screen"));
+    QCOMPARE(panel.bar("screen")->value(), 3);
+    QStringList titles;
+    for (QLabel* label : panel.findChildren<QLabel*>()) titles << label->text();
+    QVERIFY2(titles.contains("Screen"), qPrintable(titles.join("|")));
+    QVERIFY2(!titles.contains("screen"), qPrintable(titles.join("|")));
+    for (const char* title : {"Enumerate", "Valves + verify", "Simulate", "Pareto"}) QVERIFY(titles.contains(title));
   }
 
   void tableSortsByNumbers() {

@@ -31,6 +31,7 @@
 #include "results/ArchitectureTablePanel.h"
 #include "results/ArchitectureViewPanel.h"
 #include "results/ComparisonPanel.h"
+#include "results/DiscoveryPanel.h"
 #include "results/ParetoChart.h"
 #include "results/ResultsBanner.h"
 #include "results/TimeSeriesPanel.h"
@@ -88,6 +89,9 @@ MainWindow::MainWindow(QWidget* parent)
   drawingTabs_->addTab(comparison_, tr("Comparison"));
   drawingTabs_->setTabToolTip(1, tr("Two architectures side by side: Ctrl+click a second one in the table or on "
                                     "the Pareto chart"));
+  drawingTabs_->addTab(new DiscoveryPanel(results_), tr("Discovery"));
+  drawingTabs_->setTabToolTip(2, tr("Distinct architectures over the sequences sampled, and the Chao1 estimate of how "
+                                    "many the policy can reach"));
   drawingTabs_->setDocumentMode(true);
   right->addWidget(drawingTabs_);
   // Choosing a second architecture opens the comparison; closing it returns

@@ -15,6 +15,7 @@ namespace {
 QString stageTitle(const QString& stage) {
   if (stage == QLatin1String("enumerate")) return QObject::tr("Enumerate");
   if (stage == QLatin1String("verify") || stage == QLatin1String("valves")) return QObject::tr("Valves + verify");
+  if (stage == QLatin1String("screen")) return QObject::tr("Screen");
   if (stage == QLatin1String("simulate")) return QObject::tr("Simulate");
   if (stage == QLatin1String("pareto")) return QObject::tr("Pareto");
   return stage;
