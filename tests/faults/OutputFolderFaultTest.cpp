@@ -113,7 +113,10 @@ TEST_F(FullDisk, ADiskThatFillsDuringTheWritePhaseFailsWithTheReasonAndLeavesNot
   if (!mounted_) return;
   Finished r = runCli(studyArgs(smallProject(), mountPoint_ + "/study", "full"));
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("[report]"), std::string::npos) << "the disk should fill while writing:\n" << r.err;
+  // The time series are written as they are simulated: the disk fills
+  // while the run writes its outputs, after the probe at the start.
+  EXPECT_NE(r.err.find("[simulate]"), std::string::npos) << "the disk should fill while writing:\n" << r.err;
+  EXPECT_NE(r.err.find("/study/timeseries/"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("No space left on device (ENOSPC)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("was not written"), std::string::npos) << r.err;
   // The message names the folder the user gave, not the staging folder.
