@@ -71,6 +71,17 @@ struct ArchOrigin {
   bool operator==(const ArchOrigin&) const = default;
 };
 
+// Where the user put a node in the drawing (docs/method.md#files): Graphviz
+// points (1/72 inch) with y upwards, the frame of a DOT file's pos attribute
+// with inputscale=72. Only differences between positions mean anything;
+// the drawing is moved to the origin when it is shown.
+struct NodePosition {
+  int node = -1;  // index into Architecture::nodes
+  double x = 0;
+  double y = 0;
+  bool operator==(const NodePosition&) const = default;
+};
+
 // A reduced architecture (docs/method.md#plant, reduction), its per-mode routing and valves;
 // the object exported as tmsarch-architecture/1 (docs/method.md#files).
 struct Architecture {
@@ -81,8 +92,18 @@ struct Architecture {
   std::vector<ModeRouting> modes;  // in project mode order
   Complexity complexity;
   std::string canonicalForm;  // hex digest of the canonical labelling
+  // Nodes the user placed, sorted by node; the others are placed by
+  // Graphviz around them. Empty: Graphviz places every node.
+  std::vector<NodePosition> positions;
 
   bool operator==(const Architecture&) const = default;
 };
+
+// The saved position of `node`, or null when Graphviz places it.
+inline const NodePosition* savedPosition(const Architecture& arch, int node) {
+  for (const NodePosition& p : arch.positions)
+    if (p.node == node) return &p;
+  return nullptr;
+}
 
 }  // namespace tmsarch

@@ -1,5 +1,6 @@
 #include "model/ArchitectureFile.h"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -13,6 +14,9 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 constexpr const char* kFormat = "tmsarch-architecture/1";
+// A drawing is at most a few thousand points across; a larger coordinate is
+// a corrupt file, and Graphviz would try to draw it.
+constexpr double kMaxPosition_pt = 1e6;
 
 ojson complexityToJson(const Complexity& c) {
   ojson o = ojson::object();
@@ -63,6 +67,7 @@ std::string serializeArchitecture(const Project& project, const Architecture& ar
     ojson n = ojson::object();
     n["id"] = ids[i];
     n["kind"] = arch.nodes[i].kind == ArchNode::Kind::Component ? "component" : "junction";
+    if (const NodePosition* at = savedPosition(arch, static_cast<int>(i))) n["position"] = {at->x, at->y};
     nodes.push_back(n);
   }
   o["nodes"] = nodes;
@@ -152,7 +157,7 @@ Architecture architectureFromJson(const Project& project, const nlohmann::json& 
         r.error(ptr, "expected a node object", "write {\"id\": ..., \"kind\": ...}");
         continue;
       }
-      r.checkKeys(n, ptr, {"id", "kind"});
+      r.checkKeys(n, ptr, {"id", "kind", "position"});
       auto id = r.string(n, ptr, "id", true);
       auto kind = r.string(n, ptr, "kind", true);
       if (!id || !kind) continue;
@@ -175,6 +180,18 @@ Architecture architectureFromJson(const Project& project, const nlohmann::json& 
       }
       if (!nodeIndex.emplace(*id, static_cast<int>(a.nodes.size())).second)
         r.error(ptr + "/id", "duplicate node id \"" + *id + "\"", "give every node a unique id");
+      // Where the user put the node in the drawing; files written before
+      // nodes could be moved have none.
+      if (n.contains("position")) {
+        const auto& at = n["position"];
+        if (at.is_array() && at.size() == 2 && at[0].is_number() && at[1].is_number() &&
+            std::isfinite(at[0].get<double>()) && std::isfinite(at[1].get<double>()) &&
+            std::abs(at[0].get<double>()) <= kMaxPosition_pt && std::abs(at[1].get<double>()) <= kMaxPosition_pt)
+          a.positions.push_back({static_cast<int>(a.nodes.size()), at[0].get<double>(), at[1].get<double>()});
+        else
+          r.error(ptr + "/position", "expected [x, y] in points, each within ±" + std::to_string(int(kMaxPosition_pt)),
+                  "drag the node in the drawing, or remove \"position\" to let Graphviz place it");
+      }
       a.nodes.push_back(node);
     }
   }

@@ -215,25 +215,45 @@ ArchitectureViewState viewState(const Architecture& arch, const ArchitectureView
   return s;
 }
 
-std::string architectureToDot(const Project& project, const Architecture& arch, const ArchitectureView& view) {
-  const ArchitectureViewState state = viewState(arch, view);
-  const bool modeView = view.modeIndex >= 0 && view.modeIndex < static_cast<int>(arch.modes.size());
-  const bool modeOnly = modeView && view.modeOnly;
+std::vector<char> drawnNodes(const Architecture& arch, const ArchitectureView& view) {
+  const bool modeOnly = view.modeOnly && view.modeIndex >= 0 && view.modeIndex < static_cast<int>(arch.modes.size());
   // In a mode-only view a closed line is left out, and a node stays only
   // while an open line still reaches it.
   std::vector<char> keepNode(arch.nodes.size(), modeOnly ? 0 : 1);
-  for (std::size_t l = 0; l < arch.lines.size() && modeOnly; ++l) {
+  if (!modeOnly) return keepNode;
+  const ArchitectureViewState state = viewState(arch, view);
+  for (std::size_t l = 0; l < arch.lines.size(); ++l) {
     const ArchLine& line = arch.lines[l];
     if (state.lineClosed[l]) continue;
     if (line.a >= 0 && line.a < static_cast<int>(keepNode.size())) keepNode[line.a] = 1;
     if (line.b >= 0 && line.b < static_cast<int>(keepNode.size())) keepNode[line.b] = 1;
   }
+  return keepNode;
+}
+
+std::string layoutEngineFor(const Architecture& arch, const ArchitectureView& view, const std::string& requested) {
+  if (requested != "neato" || arch.positions.empty()) return requested;
+  const std::vector<char> keepNode = drawnNodes(arch, view);
+  for (std::size_t n = 0; n < keepNode.size(); ++n)
+    if (keepNode[n] && !savedPosition(arch, static_cast<int>(n))) return requested;
+  return "nop";
+}
+
+std::string architectureToDot(const Project& project, const Architecture& arch, const ArchitectureView& view) {
+  const ArchitectureViewState state = viewState(arch, view);
+  const bool modeView = view.modeIndex >= 0 && view.modeIndex < static_cast<int>(arch.modes.size());
+  const bool modeOnly = modeView && view.modeOnly;
+  const std::vector<char> keepNode = drawnNodes(arch, view);
   std::ostringstream dot;
   dot << "graph " << quoted(arch.id.empty() ? "architecture" : arch.id) << " {\n";
-  dot << "  graph [overlap=false, splines=true, sep=\"+12\", fontname=\"Helvetica\"";
+  // Placed nodes stay where the user put them: no overlap removal (it would
+  // move them) and positions in points (docs/method.md#files).
+  const bool placed = !arch.positions.empty();
+  dot << "  graph [overlap=" << (placed ? "true" : "false") << ", splines=true, sep=\"+12\", fontname=\"Helvetica\"";
+  if (placed) dot << ", inputscale=72";
   if (modeView)
     dot << ", label=" << quoted("mode " + std::to_string(arch.modes[view.modeIndex].mode) + (modeOnly ? " only" : ""));
-  if (!view.layoutEngine.empty()) dot << ", layout=" << quoted(view.layoutEngine);
+  if (!view.layoutEngine.empty()) dot << ", layout=" << quoted(layoutEngineFor(arch, view, view.layoutEngine));
   dot << "];\n";
   dot << "  node [fontname=\"Helvetica\", fontsize=11];\n  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (std::size_t n = 0; n < arch.nodes.size(); ++n) {
@@ -252,6 +272,11 @@ std::string architectureToDot(const Project& project, const Architecture& arch, 
       if (modeView && state.nodeGroup[n] >= 0) dot << ", color=" << quoted(state.groupColours[state.nodeGroup[n]]);
     } else {
       dot << "class=\"junction\", shape=point, width=0.08, xlabel=" << quoted(id);
+    }
+    if (const NodePosition* at = savedPosition(arch, static_cast<int>(n))) {
+      std::ostringstream pos;
+      pos << std::setprecision(10) << at->x + 0.0 << "," << at->y + 0.0 << "!";  // + 0.0: no "-0"
+      dot << ", pos=" << quoted(pos.str());
     }
     dot << "];\n";
   }
@@ -287,7 +312,7 @@ std::string renderArchitecture(const Project& project, const Architecture& arch,
                                const std::string& format, const std::string& engine) {
   const std::string dot = architectureToDot(project, arch, view);
   std::lock_guard<std::mutex> lock(graphvizMutex());
-  GraphvizLayout layout(dot, engine);
+  GraphvizLayout layout(dot, layoutEngineFor(arch, view, engine));
   const bool png = format == "png";
   if (format != "svg" && !png) return renderedBytes(layout, format);
   // Graphviz draws no valve symbols: they go into its SVG, and a PNG is that

@@ -44,6 +44,18 @@ struct ArchitectureViewState {
 };
 ArchitectureViewState viewState(const Architecture& arch, const ArchitectureView& view);
 
+// Per node: 1 when the view draws it (a mode-only view leaves out the nodes
+// only closed lines reach).
+std::vector<char> drawnNodes(const Architecture& arch, const ArchitectureView& view);
+
+// The Graphviz engine that lays `view` out when `requested` is asked for:
+// "nop" (every node stays where it is, Graphviz routes the lines) when
+// `requested` is "neato" and every drawn node has a saved position
+// (Architecture::positions); otherwise `requested`, and neato keeps the
+// placed nodes pinned while it places the others. "dot" ranks the nodes
+// itself and ignores saved positions.
+std::string layoutEngineFor(const Architecture& arch, const ArchitectureView& view, const std::string& requested);
+
 // Colour of palette slot k ("#rrggbb"), shared by DOT/SVG and the UI.
 std::string groupColour(int slot);
 
@@ -55,7 +67,8 @@ std::vector<std::vector<int>> groupColourSlots(const Architecture& arch);
 
 // Undirected DOT graph: nodes named by their file id ("LCC", "J3"), edges
 // with id "L<line>" and, for valves, label "V<k>" (k counts valved lines in
-// line order). Node attributes tell the kind: class="component|junction",
+// line order). A node with a saved position has pos="x,y!" (points, with
+// the graph's inputscale=72). Node attributes tell the kind: class="component|junction",
 // pumped components have peripheries=2 and "pump" in their label; edges
 // have class="line", "line valve open" or "line valve closed" (the SVG
 // groups carry these classes).

@@ -86,8 +86,9 @@ ArchitectureLayout layoutArchitecture(const Project& project, const Architecture
   const ArchitectureViewState state = viewState(arch, view);
   ArchitectureLayout out;
 
+  const std::string used = layoutEngineFor(arch, view, engine);
   std::lock_guard<std::mutex> lock(graphvizMutex());
-  GraphvizLayout layout(dot, engine);
+  GraphvizLayout layout(dot, used);
   Agraph_t* g = layout.graph();
   attach_attrs(g);
 
@@ -96,6 +97,20 @@ ArchitectureLayout layoutArchitecture(const Project& project, const Architecture
   out.width = x1 - x0;
   out.height = y1 - y0;
   auto toScene = [&](LayoutPoint p) { return LayoutPoint{p.x - x0, y1 - p.y}; };
+  // Graphviz moves its drawing to the origin; a placed node tells by how
+  // much, so that the layout is in the frame of the saved positions.
+  LayoutPoint shift;
+  if (used != "dot")
+    for (std::size_t n = 0; n < arch.nodes.size(); ++n) {
+      const NodePosition* saved = savedPosition(arch, static_cast<int>(n));
+      Agnode_t* gn =
+          saved ? agnode(g, const_cast<char*>(nodeId(project, arch, static_cast<int>(n)).c_str()), 0) : nullptr;
+      LayoutPoint p;
+      if (!gn || !parsePoint(attribute(gn, "pos"), &p)) continue;
+      shift = {saved->x - p.x, saved->y - p.y};
+      break;
+    }
+  out.origin = {x0 + shift.x, y1 + shift.y};
 
   for (std::size_t n = 0; n < arch.nodes.size(); ++n) {
     NodeLayout node;

@@ -51,6 +51,10 @@ struct EdgeLayout {
 struct ArchitectureLayout {
   double width = 0;
   double height = 0;
+  // The top-left corner in the frame of Architecture::positions (Graphviz
+  // points, y up): a layout point p is at (origin.x + p.x, origin.y - p.y)
+  // there, so a placed node's centre maps back to its saved position.
+  LayoutPoint origin;
   std::vector<NodeLayout> nodes;  // in architecture node order
   std::vector<EdgeLayout> edges;  // in architecture line order
 };

@@ -45,6 +45,31 @@ TEST(ArchitectureFile, RoundTripIsExact) {
   EXPECT_EQ(serializeArchitecture(p, back), text);
 }
 
+// Where the user put nodes in the drawing is part of the architecture file.
+TEST(ArchitectureFile, NodePositionsRoundTripAndOldFilesWithoutThemLoad) {
+  const Project& p = defaultProject();
+  Architecture a = twoLoops(p);
+  a.positions = {{0, 12.5, -40.25}, {4, 300, 0.125}, {5, -72, 1e5}};
+  const std::string text = serializeArchitecture(p, a);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["nodes"][0]["position"], nlohmann::json::array({12.5, -40.25}));
+  EXPECT_EQ(j["nodes"][4]["position"], nlohmann::json::array({300.0, 0.125}));
+  EXPECT_FALSE(j["nodes"][1].contains("position"));
+  const Architecture back = parseArchitecture(p, text, "a.json");
+  EXPECT_EQ(back.positions, a.positions);
+  EXPECT_EQ(back, a);
+  EXPECT_EQ(serializeArchitecture(p, back), text);
+  ASSERT_NE(savedPosition(back, 4), nullptr);
+  EXPECT_EQ(savedPosition(back, 4)->x, 300);
+  EXPECT_EQ(savedPosition(back, 1), nullptr);
+
+  // A file written before nodes could be moved: no position anywhere.
+  const Architecture plain = twoLoops(p);
+  const std::string old = serializeArchitecture(p, plain);
+  EXPECT_EQ(old.find("position"), std::string::npos);
+  EXPECT_TRUE(parseArchitecture(p, old, "old.json").positions.empty());
+}
+
 TEST(ArchitectureFile, WritesTheSpecFormat) {
   const Project& p = defaultProject();
   const auto j = architectureToJson(p, twoLoops(p));
@@ -92,6 +117,16 @@ TEST(ArchitectureFile, StructuralErrorsAreLocated) {
        [](auto& j) { j["modes"][0]["closed_valves"][0] = 70; }},
       {"negative length", "/lines/0/length_m", "length_m", [](auto& j) { j["lines"][0]["length_m"] = -1; }},
       {"unknown key", "/lines/0/colour", "unknown key", [](auto& j) { j["lines"][0]["colour"] = "red"; }},
+      {"position not a pair", "/nodes/2/position", "expected [x, y]",
+       [](auto& j) { j["nodes"][2]["position"] = nlohmann::json::array({1.0}); }},
+      {"position not numbers", "/nodes/2/position", "expected [x, y]",
+       [](auto& j) {
+         j["nodes"][2]["position"] = nlohmann::json::array({"a", 2.0});
+       }},
+      {"position far off", "/nodes/3/position", "expected [x, y]",
+       [](auto& j) {
+         j["nodes"][3]["position"] = nlohmann::json::array({0.0, 2e6});
+       }},
   };
   for (const auto& c : cases) {
     auto j = architectureToJson(p, twoLoops(p));

@@ -254,6 +254,129 @@ TEST(ArchitectureLayout, ModeOnlyViewLeavesOutClosedLinesAndTheNodesOnlyTheyReac
   EXPECT_EQ(architectureToDot(p, a, noMode), architectureToDot(p, a));
 }
 
+// Every node of `a` on a grid 160 pt wide and 110 pt high per cell, far
+// enough apart that no two boxes touch.
+std::vector<NodePosition> gridPositions(const Architecture& a) {
+  std::vector<NodePosition> out;
+  for (int n = 0; n < static_cast<int>(a.nodes.size()); ++n) out.push_back({n, 160.0 * (n % 4), -110.0 * (n / 4)});
+  return out;
+}
+
+// The x of the first <text> drawing `label` in Graphviz's SVG.
+double svgTextX(const std::string& svg, const std::string& label) {
+  const std::size_t end = svg.find(">" + label + "</text>");
+  const std::size_t x = svg.rfind(" x=\"", end);
+  return end == std::string::npos || x == std::string::npos ? std::nan("") : std::atof(svg.c_str() + x + 4);
+}
+
+TEST(ArchitectureLayout, PlacedNodesAreDrawnWhereTheyWerePutAndTheLinesRoutedToThem) {
+  const Project p = testing::modes1And3Project();
+  Architecture a = testing::handArchitectureWithValves(p);
+  EXPECT_EQ(layoutEngineFor(a, {}, "neato"), "neato");
+  a.positions = gridPositions(a);
+  EXPECT_EQ(layoutEngineFor(a, {}, "neato"), "nop");  // every node placed: Graphviz only routes
+  EXPECT_EQ(layoutEngineFor(a, {}, "dot"), "dot");    // dot ranks the nodes itself
+  for (const ArchitectureView& view : {ArchitectureView{}, modeView(1)}) {
+    const ArchitectureLayout layout = layoutArchitecture(p, a, view);
+    for (const NodePosition& at : a.positions) {
+      const NodeLayout& n = layout.nodes[static_cast<std::size_t>(at.node)];
+      EXPECT_NEAR(layout.origin.x + n.centre.x, at.x, 0.01) << n.id;
+      EXPECT_NEAR(layout.origin.y - n.centre.y, at.y, 0.01) << n.id;
+    }
+    for (const EdgeLayout& e : layout.edges) {
+      ASSERT_GE(e.spline.size(), 4u) << e.archLine;
+      auto near = [&](const LayoutPoint& q, int node) {
+        const NodeLayout& n = layout.nodes[node];
+        return std::abs(q.x - n.centre.x) <= n.width / 2 + 2 && std::abs(q.y - n.centre.y) <= n.height / 2 + 2;
+      };
+      const LayoutPoint &s = e.spline.front(), &t = e.spline.back();
+      EXPECT_TRUE((near(s, e.tail) && near(t, e.head)) || (near(s, e.head) && near(t, e.tail))) << e.archLine;
+    }
+  }
+  // The DOT text pins them, in points, and tells Graphviz's own command to keep them.
+  ArchitectureView exported;
+  exported.layoutEngine = "neato";
+  const std::string dot = architectureToDot(p, a, exported);
+  EXPECT_NE(dot.find("pos=\"160,0!\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("pos=\"0,-110!\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("inputscale=72"), std::string::npos);
+  EXPECT_NE(dot.find("overlap=true"), std::string::npos);
+  EXPECT_NE(dot.find("layout=\"nop\""), std::string::npos);
+  // Without positions nothing of that is written.
+  const std::string plain = architectureToDot(p, testing::handArchitectureWithValves(p), exported);
+  EXPECT_EQ(plain.find("pos="), std::string::npos);
+  EXPECT_EQ(plain.find("inputscale"), std::string::npos);
+  EXPECT_NE(plain.find("overlap=false"), std::string::npos);
+  EXPECT_NE(plain.find("layout=\"neato\""), std::string::npos);
+}
+
+TEST(ArchitectureLayout, NodesLeftUnplacedAreLaidOutAroundThePlacedOnes) {
+  const Project p = testing::modes1And3Project();
+  Architecture a = testing::handArchitectureWithValves(p);
+  a.positions = gridPositions(a);
+  a.positions.erase(a.positions.begin() + 2);  // CAB is placed by Graphviz
+  EXPECT_EQ(layoutEngineFor(a, {}, "neato"), "neato");
+  const ArchitectureLayout layout = layoutArchitecture(p, a);
+  for (const NodePosition& at : a.positions) {
+    const NodeLayout& n = layout.nodes[static_cast<std::size_t>(at.node)];
+    EXPECT_NEAR(layout.origin.x + n.centre.x, at.x, 0.05) << n.id;
+    EXPECT_NEAR(layout.origin.y - n.centre.y, at.y, 0.05) << n.id;
+  }
+  EXPECT_TRUE(layout.nodes[2].shown);
+}
+
+// A mode-only view leaves nodes out; the rest stay where they were put.
+TEST(ArchitectureLayout, ModeOnlyViewKeepsThePlacedNodesOfWhatItDraws) {
+  const Project p = testing::modes1And3Project();
+  Architecture a = testing::handArchitectureWithValves(p);
+  for (int l : {12, 13}) a.lines[l].valve = true;
+  a.modes[0].closedValves = {8, 9, 12, 13};
+  a.positions = gridPositions(a);
+  ArchitectureView view = modeView(0);
+  view.modeOnly = true;
+  EXPECT_EQ(layoutEngineFor(a, view, "neato"), "nop");
+  const ArchitectureLayout layout = layoutArchitecture(p, a, view);
+  const int dt = p.componentIndex("DT");
+  for (const NodePosition& at : a.positions) {
+    const NodeLayout& n = layout.nodes[static_cast<std::size_t>(at.node)];
+    if (at.node == dt) {
+      EXPECT_FALSE(n.shown);
+      continue;
+    }
+    EXPECT_NEAR(layout.origin.x + n.centre.x, at.x, 0.01) << n.id;
+    EXPECT_NEAR(layout.origin.y - n.centre.y, at.y, 0.01) << n.id;
+  }
+}
+
+// The exported drawing uses the positions: moving the right-most component
+// 100 pt further right moves its label 100 pt in the SVG and nothing else.
+TEST(ArchitectureSvg, ExportedDrawingUsesTheSavedPositions) {
+  const Project p = testing::modes1And3Project();
+  Architecture a = testing::handArchitectureWithValves(p);
+  a.positions = gridPositions(a);
+  int right = -1, other = -1;
+  for (const NodePosition& at : a.positions) {
+    const ArchNode& n = a.nodes[static_cast<std::size_t>(at.node)];
+    if (n.kind != ArchNode::Kind::Component || p.components[static_cast<std::size_t>(n.component)].pump) continue;
+    if (right < 0 || at.x > a.positions[static_cast<std::size_t>(right)].x) right = at.node;
+  }
+  for (const NodePosition& at : a.positions) {
+    const ArchNode& n = a.nodes[static_cast<std::size_t>(at.node)];
+    if (at.node != right && n.kind == ArchNode::Kind::Component && !p.components[n.component].pump) other = at.node;
+  }
+  ASSERT_GE(right, 0);
+  ASSERT_GE(other, 0);
+  const std::string rightId = nodeId(p, a, right), otherId = nodeId(p, a, other);
+  const std::string before = architectureToSvg(p, a);
+  a.positions[static_cast<std::size_t>(right)].x += 100;
+  const std::string after = architectureToSvg(p, a);
+  EXPECT_NEAR(svgTextX(after, rightId) - svgTextX(before, rightId), 100, 0.01) << rightId;
+  EXPECT_NEAR(svgTextX(after, otherId) - svgTextX(before, otherId), 0, 0.01) << otherId;
+  EXPECT_NEAR(svgTextX(before, otherId) - svgTextX(before, rightId),
+              a.positions[static_cast<std::size_t>(other)].x - (a.positions[static_cast<std::size_t>(right)].x - 100),
+              0.01);
+}
+
 TEST(ArchitectureLayout, ConcurrentCallersGetIdenticalLayouts) {
   // Graphviz is not thread-safe; the global mutex must make parallel callers
   // (the UI and a running study) safe and deterministic.
