@@ -19,6 +19,7 @@ tmsarch_add_qttest(test_ui_architecture_export)
 tmsarch_add_qttest(test_ui_results)
 tmsarch_add_qttest(test_ui_comparison)
 tmsarch_add_qttest(test_ui_problems)
+tmsarch_add_qttest(test_ui_node_layout)
 tmsarch_add_qttest(test_ui_editing)
 # It runs (and cancels) a study; on a loaded machine that takes a while.
 set_tests_properties(test_ui_editing PROPERTIES TIMEOUT 300)

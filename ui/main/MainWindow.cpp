@@ -25,6 +25,7 @@
 #include "main/GuideDialog.h"
 #include "main/RecentFiles.h"
 #include "main/ReportExport.h"
+#include "model/ArchitectureFile.h"
 #include "model/Diagnostic.h"
 #include "modes/ModeEditor.h"
 #include "results/ArchitectureFileExport.h"
@@ -143,6 +144,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(document_, &ProjectDocument::projectChanged, this, &MainWindow::updateResultsBanner);
   connect(results_, &StudyResults::reset, this, &MainWindow::updateResultsBanner);
   connect(results_, &StudyResults::architectureAdded, this, &MainWindow::updateResultsBanner);
+  connect(results_, &StudyResults::nodePositionsChanged, this, &MainWindow::saveNodePositions);
   connect(banner_, &ResultsBanner::runAgainRequested, this, [this] { runStudy(); });
   connect(modes_, &ModeEditor::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 4000); });
   connect(selection_, &ArchitectureSelection::currentChanged, this, &MainWindow::updateArchitectureActions);
@@ -572,6 +574,24 @@ bool MainWindow::openStudyResults(const QString& dir) {
   tabs_->setCurrentIndex(ResultsTab);
   statusBar()->showMessage(tr("Opened the study results in %1").arg(resultsSource_), 5000);
   return true;
+}
+
+// Moved nodes of a study opened from a directory go into its architecture
+// file, where the architecture is kept (docs/method.md#files), so that the
+// command line's exports and the next opening draw them there too. A study
+// run here has no directory: its positions last while it is shown.
+void MainWindow::saveNodePositions(int row) {
+  const ArchitectureResult* r = results_->at(row);
+  if (!r || resultsSource_.isEmpty()) return;
+  const QString path =
+      QDir(resultsSource_).filePath(QStringLiteral("architectures/%1.json").arg(QString::fromStdString(r->arch.id)));
+  try {
+    saveArchitecture(results_->project(), r->arch, path.toStdString());
+    statusBar()->showMessage(tr("Node positions of %1 saved in %2").arg(QString::fromStdString(r->arch.id), path),
+                             4000);
+  } catch (const std::exception& e) {
+    showError(tr("Node positions"), tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+  }
 }
 
 void MainWindow::closeResultsOfAnotherProject() {

@@ -128,6 +128,7 @@ class MainWindow : public QMainWindow {
   void selectFirstParetoArchitecture();
   // Results of a project other than the one now open are closed, never shown.
   void closeResultsOfAnotherProject();
+  void saveNodePositions(int row);
   void updateResultsBanner();
 
   ProjectDocument* document_;

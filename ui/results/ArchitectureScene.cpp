@@ -4,6 +4,7 @@
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
+#include <QGraphicsSceneMouseEvent>
 #include <QGraphicsSimpleTextItem>
 #include <QPainterPath>
 #include <QPen>
@@ -11,6 +12,7 @@
 
 #include "modes/KindColours.h"
 #include "plant/ArchitectureLayout.h"
+#include "results/ArchitectureNodeItem.h"
 
 namespace tmsarch::ui {
 namespace {
@@ -41,18 +43,17 @@ QGraphicsPathItem* flowArrow(QPointF at, double angleDeg, const QColor& colour) 
   return item;
 }
 
-QPointF toQt(const LayoutPoint& p) {
-  return {p.x, p.y};
-}
-
-QPainterPath splinePath(const std::vector<LayoutPoint>& spline) {
+QPainterPath splinePath(const std::vector<QPointF>& spline) {
   QPainterPath path;
   if (spline.empty()) return path;
-  path.moveTo(toQt(spline[0]));
-  for (std::size_t i = 1; i + 2 < spline.size(); i += 3)
-    path.cubicTo(toQt(spline[i]), toQt(spline[i + 1]), toQt(spline[i + 2]));
-  if (spline.size() == 2) path.lineTo(toQt(spline[1]));
+  path.moveTo(spline[0]);
+  for (std::size_t i = 1; i + 2 < spline.size(); i += 3) path.cubicTo(spline[i], spline[i + 1], spline[i + 2]);
+  if (spline.size() == 2) path.lineTo(spline[1]);
   return path;
+}
+
+double distance2(QPointF p, QPointF q) {
+  return (p.x() - q.x()) * (p.x() - q.x()) + (p.y() - q.y()) * (p.y() - q.y());
 }
 
 // A valve symbol: two triangles meeting at their tips, across the line.
@@ -77,21 +78,208 @@ QGraphicsPathItem* valveSymbol(QPointF at, double angleDeg, bool closed, const Q
 
 ArchitectureScene::ArchitectureScene(QObject* parent) : QGraphicsScene(parent) {}
 
+QPointF ArchitectureScene::toScene(const LayoutPoint& p) const {
+  return {origin_.x + p.x, p.y - origin_.y};
+}
+
 void ArchitectureScene::showMessage(const QString& message) {
   clear();
   lines_.clear();
+  shownLines_.clear();
+  nodeItems_.clear();
+  laidOut_.clear();
+  linesAt_.clear();
   error_ = message;
   addSimpleText(message);
+}
+
+void ArchitectureScene::setNodesMovable(bool on) {
+  movable_ = on;
+  for (ArchitectureNodeItem* item : nodeItems_)
+    if (item) item->setMovable(on);
+}
+
+QGraphicsItem* ArchitectureScene::nodeItem(int archNode) const {
+  return archNode >= 0 && archNode < static_cast<int>(nodeItems_.size()) ? nodeItems_[archNode] : nullptr;
+}
+
+QGraphicsPathItem* ArchitectureScene::lineItem(int archLine) const {
+  return archLine >= 0 && archLine < static_cast<int>(shownLines_.size()) ? shownLines_[archLine].path : nullptr;
+}
+
+std::vector<NodePosition> ArchitectureScene::nodePositions() const {
+  std::vector<NodePosition> out;
+  for (std::size_t n = 0; n < nodeItems_.size(); ++n)
+    if (nodeItems_[n]) out.push_back({static_cast<int>(n), nodeItems_[n]->pos().x(), -nodeItems_[n]->pos().y()});
+  return out;
+}
+
+void ArchitectureScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+  dragged_ = false;
+  QGraphicsScene::mousePressEvent(event);
+}
+
+void ArchitectureScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+  QGraphicsScene::mouseReleaseEvent(event);
+  if (!dragged_) return;
+  dragged_ = false;
+  emit nodesMoved();
+}
+
+void ArchitectureScene::nodeMoved(int archNode) {
+  dragged_ = true;
+  if (archNode < 0 || archNode >= static_cast<int>(linesAt_.size())) return;
+  for (int l : linesAt_[archNode]) drawLine(shownLines_[static_cast<std::size_t>(l)]);
+}
+
+void ArchitectureScene::drawLine(ShownLine& s) {
+  for (QGraphicsItem* item : s.items) {
+    removeItem(item);
+    delete item;
+  }
+  s.items.clear();
+  s.path = nullptr;
+  const EdgeLayout& e = s.edge;
+  DrawnLine& drawn = lines_[static_cast<std::size_t>(e.archLine)];
+  // The ends move with their nodes and the curve between bends along: each
+  // control point moves by the two ends' moves weighted by where it lies.
+  auto moveOf = [&](int node) {
+    const QGraphicsItem* item = nodeItem(node);
+    return item ? item->pos() - laidOut_[static_cast<std::size_t>(node)] : QPointF();
+  };
+  const QPointF fromStart = moveOf(s.startNode), fromEnd = moveOf(s.endNode);
+  std::vector<QPointF> spline = s.spline;
+  for (std::size_t i = 0; i < spline.size(); ++i) {
+    const double t = spline.size() > 1 ? double(i) / double(spline.size() - 1) : 0;
+    spline[i] += fromStart * (1 - t) + fromEnd * t;
+  }
+  QFont small;
+  small.setPointSizeF(7);
+  const QPainterPath path = splinePath(spline);
+  auto* item = addPath(path, QPen(drawn.colour, drawn.group >= 0 ? 3.2 : 2.0,
+                                  drawn.closed ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap));
+  item->setZValue(1);
+  s.path = item;
+  s.items.push_back(item);
+  QString tip = tr("line %1").arg(e.archLine);
+  if (e.valve)
+    tip += tr(", valve %1%2").arg(QString::fromStdString(e.label), drawn.closed ? tr(" (closed)") : tr(" (open)"));
+  if (drawn.group >= 0) tip += tr(", group %1 loop").arg(drawn.group + 1);
+  const QPointF mid = path.pointAtPercent(0.5);
+  if (drawn.hasFlow && std::abs(drawn.flow_Lpm) > kShownFlow_Lpm) {
+    auto* label = addSimpleText(QString::number(std::abs(drawn.flow_Lpm), 'f', 1), small);
+    label->setBrush(drawn.colour.darker(130));
+    label->setPos(mid + QPointF(6, 2));
+    label->setZValue(4);
+    s.items.push_back(label);
+    tip += tr(", %1 L/min").arg(std::abs(drawn.flow_Lpm), 0, 'f', 2);
+    if (!drawn.closed && !spline.empty()) {
+      // The spline runs from one end node to the other; the arrow points
+      // the way the coolant flows (positive: line end a -> b).
+      const bool splineFromA = s.startNode == e.tail;
+      const bool alongSpline = (drawn.flow_Lpm > 0) == splineFromA;
+      drawn.arrow = drawn.flow_Lpm > 0 ? 1 : -1;
+      const double percent = e.valve ? 0.3 : 0.5;  // clear of the valve symbol at the middle
+      const double angle = path.angleAtPercent(percent) + (alongSpline ? 0 : 180);
+      auto* arrow = flowArrow(path.pointAtPercent(percent), angle, drawn.colour);
+      addItem(arrow);
+      s.items.push_back(arrow);
+    }
+  }
+  item->setToolTip(tip);
+  if (e.valve) {
+    const double angle = path.angleAtPercent(0.5);
+    auto* symbol = valveSymbol(mid, -angle + 90, drawn.closed, drawn.colour);
+    symbol->setToolTip(tip);
+    addItem(symbol);
+    s.items.push_back(symbol);
+    auto* label = addSimpleText(QString::fromStdString(e.label), small);
+    label->setPos(mid + QPointF(-18, -16));
+    label->setZValue(4);
+    s.items.push_back(label);
+  }
 }
 
 void ArchitectureScene::showArchitecture(const Project& project, const Architecture& arch, int modeIndex,
                                          const ArchitectureLayout& layout, const std::vector<double>& flows_Lpm) {
   clear();
   lines_.assign(arch.lines.size(), DrawnLine{});
+  shownLines_.assign(arch.lines.size(), ShownLine{});
+  nodeItems_.assign(arch.nodes.size(), nullptr);
+  laidOut_.assign(arch.nodes.size(), QPointF());
+  linesAt_.assign(arch.nodes.size(), {});
   error_.clear();
+  origin_ = layout.origin;
   const bool modeView = modeIndex >= 0;
-  QFont small;
-  small.setPointSizeF(7);
+
+  for (const NodeLayout& n : layout.nodes) {
+    if (!n.shown || n.archNode < 0 || n.archNode >= static_cast<int>(arch.nodes.size())) continue;
+    const QPointF c = toScene(n.centre);
+    laidOut_[static_cast<std::size_t>(n.archNode)] = c;
+    auto moved = [this](int node) { nodeMoved(node); };
+    if (!n.component) {
+      // The dot is small; the square around it is what the mouse takes.
+      auto* node = new ArchitectureNodeItem(n.archNode, QRectF(-7, -7, 14, 14), moved);
+      node->setPen(Qt::NoPen);
+      auto* dot = new QGraphicsEllipseItem(-4, -4, 8, 8, node);
+      dot->setPen(QPen(Qt::black));
+      dot->setBrush(Qt::black);
+      dot->setAcceptedMouseButtons(Qt::NoButton);
+      node->setPos(c);
+      node->setZValue(2);
+      node->setToolTip(QString::fromStdString(n.id));
+      addItem(node);
+      nodeItems_[static_cast<std::size_t>(n.archNode)] = node;
+      continue;
+    }
+    const ArchNode& an = arch.nodes[static_cast<std::size_t>(n.archNode)];
+    const Component& comp = project.components[static_cast<std::size_t>(an.component)];
+    const double w = std::max(46.0, n.width), h = std::max(26.0, n.height);
+    const bool idle = modeView && n.group < 0;
+    auto* box = new ArchitectureNodeItem(n.archNode, QRectF(-w / 2, -h / 2, w, h), moved);
+    box->setPen(
+        QPen(modeView && !idle ? layoutColour(n.colour) : QColor(0x42, 0x42, 0x42), modeView && !idle ? 3 : 1.2));
+    box->setBrush(idle ? kIdleGrey : kindColour(comp.kind));
+    box->setPos(c);
+    box->setZValue(2);
+    box->setToolTip(QStringLiteral("%1 — %2%3")
+                        .arg(QString::fromStdString(comp.id), QString::fromStdString(comp.name),
+                             idle ? tr(" (idle in this mode)") : QString()));
+    addItem(box);
+    nodeItems_[static_cast<std::size_t>(n.archNode)] = box;
+    auto* label = new QGraphicsSimpleTextItem(QString::fromStdString(comp.id), box);
+    QFont bold = label->font();
+    bold.setBold(true);
+    label->setFont(bold);
+    label->setBrush(idle ? QColor(0x75, 0x75, 0x75) : Qt::black);
+    label->setPos(-QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
+    label->setAcceptedMouseButtons(Qt::NoButton);
+    if (comp.pump) {
+      // The pump sits in series at its side of the component; drawn as the
+      // usual circle with a triangle above the box.
+      bool driving = false;
+      if (modeView && modeIndex < static_cast<int>(arch.modes.size()))
+        for (const auto& g : arch.modes[static_cast<std::size_t>(modeIndex)].groups) driving |= g.pump == an.component;
+      const QPointF pc(w / 2 - 2, -h / 2 - 2);
+      auto* pump = new QGraphicsEllipseItem(-7, -7, 14, 14, box);
+      pump->setPen(QPen(Qt::black, 1.2));
+      pump->setBrush(driving ? layoutColour(n.colour) : QColor(Qt::white));
+      pump->setPos(pc);
+      QPainterPath tri;
+      tri.moveTo(-3.5, 3);
+      tri.lineTo(3.5, 3);
+      tri.lineTo(0, -4);
+      tri.closeSubpath();
+      auto* mark = new QGraphicsPathItem(tri, pump);
+      mark->setPen(QPen(Qt::black, 0.8));
+      mark->setBrush(Qt::black);
+      pump->setToolTip(tr("pump at the %1 of %2%3")
+                           .arg(comp.pump->side == PumpSide::Inlet ? tr("inlet") : tr("outlet"),
+                                QString::fromStdString(comp.id), driving ? tr(" — driving this group") : QString()));
+    }
+  }
+  for (ArchitectureNodeItem* item : nodeItems_)
+    if (item) item->setMovable(movable_);
 
   for (const EdgeLayout& e : layout.edges) {
     if (e.archLine < 0 || e.archLine >= static_cast<int>(lines_.size())) continue;
@@ -103,107 +291,25 @@ void ArchitectureScene::showArchitecture(const Project& project, const Architect
     drawn.group = modeView ? e.group : -1;
     drawn.colour = drawn.closed ? kClosedGrey : drawn.group >= 0 ? layoutColour(e.colour) : QColor(0x42, 0x42, 0x42);
     if (modeView && !drawn.closed && drawn.group < 0) drawn.colour = QColor(0x9e, 0x9e, 0x9e);
-    const QPainterPath path = splinePath(e.spline);
-    auto* item = addPath(path, QPen(drawn.colour, drawn.group >= 0 ? 3.2 : 2.0,
-                                    drawn.closed ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap));
-    item->setZValue(1);
-    QString tip = tr("line %1").arg(e.archLine);
-    if (e.valve)
-      tip += tr(", valve %1%2").arg(QString::fromStdString(e.label), drawn.closed ? tr(" (closed)") : tr(" (open)"));
-    if (drawn.group >= 0) tip += tr(", group %1 loop").arg(drawn.group + 1);
-    const QPointF mid = path.pointAtPercent(0.5);
     if (e.archLine < static_cast<int>(flows_Lpm.size()) && modeView) {
       drawn.flow_Lpm = flows_Lpm[static_cast<std::size_t>(e.archLine)];
       drawn.hasFlow = true;
-      if (std::abs(drawn.flow_Lpm) > kShownFlow_Lpm) {
-        auto* label = addSimpleText(QString::number(std::abs(drawn.flow_Lpm), 'f', 1), small);
-        label->setBrush(drawn.colour.darker(130));
-        label->setPos(mid + QPointF(6, 2));
-        label->setZValue(4);
-        tip += tr(", %1 L/min").arg(std::abs(drawn.flow_Lpm), 0, 'f', 2);
-        if (!drawn.closed && !e.spline.empty()) {
-          // The spline runs from one end node to the other; the arrow points
-          // the way the coolant flows (positive: line end a -> b).
-          const NodeLayout& a = layout.nodes[static_cast<std::size_t>(e.tail)];
-          const NodeLayout& b = layout.nodes[static_cast<std::size_t>(e.head)];
-          auto dist2 = [](const LayoutPoint& p, const LayoutPoint& q) {
-            return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
-          };
-          const bool splineFromA = dist2(e.spline.front(), a.centre) <= dist2(e.spline.front(), b.centre);
-          const bool alongSpline = (drawn.flow_Lpm > 0) == splineFromA;
-          drawn.arrow = drawn.flow_Lpm > 0 ? 1 : -1;
-          const double percent = e.valve ? 0.3 : 0.5;  // clear of the valve symbol at the middle
-          const double angle = path.angleAtPercent(percent) + (alongSpline ? 0 : 180);
-          addItem(flowArrow(path.pointAtPercent(percent), angle, drawn.colour));
-        }
-      }
     }
-    item->setToolTip(tip);
-    if (e.valve) {
-      const double angle = path.angleAtPercent(0.5);
-      auto* symbol = valveSymbol(mid, -angle + 90, drawn.closed, drawn.colour);
-      symbol->setToolTip(tip);
-      addItem(symbol);
-      auto* label = addSimpleText(QString::fromStdString(e.label), small);
-      label->setPos(mid + QPointF(-18, -16));
-      label->setZValue(4);
+    ShownLine& shown = shownLines_[static_cast<std::size_t>(e.archLine)];
+    shown.edge = e;
+    for (const LayoutPoint& p : e.spline) shown.spline.push_back(toScene(p));
+    if (!shown.spline.empty() && e.tail >= 0 && e.head >= 0 && e.tail < static_cast<int>(laidOut_.size()) &&
+        e.head < static_cast<int>(laidOut_.size())) {
+      const bool fromTail = distance2(shown.spline.front(), laidOut_[static_cast<std::size_t>(e.tail)]) <=
+                            distance2(shown.spline.front(), laidOut_[static_cast<std::size_t>(e.head)]);
+      shown.startNode = fromTail ? e.tail : e.head;
+      shown.endNode = fromTail ? e.head : e.tail;
+      linesAt_[static_cast<std::size_t>(e.tail)].push_back(e.archLine);
+      if (e.head != e.tail) linesAt_[static_cast<std::size_t>(e.head)].push_back(e.archLine);
     }
+    drawLine(shown);
   }
-
-  for (const NodeLayout& n : layout.nodes) {
-    if (!n.shown) continue;  // reached only by closed lines, in a mode-only view
-    const QPointF c = toQt(n.centre);
-    if (!n.component) {
-      auto* dot = addEllipse(-4, -4, 8, 8, QPen(Qt::black), QBrush(Qt::black));
-      dot->setPos(c);
-      dot->setZValue(2);
-      dot->setToolTip(QString::fromStdString(n.id));
-      continue;
-    }
-    const ArchNode& an = arch.nodes[static_cast<std::size_t>(n.archNode)];
-    const Component& comp = project.components[static_cast<std::size_t>(an.component)];
-    const double w = std::max(46.0, n.width), h = std::max(26.0, n.height);
-    const bool idle = modeView && n.group < 0;
-    auto* box = addRect(
-        -w / 2, -h / 2, w, h,
-        QPen(modeView && !idle ? layoutColour(n.colour) : QColor(0x42, 0x42, 0x42), modeView && !idle ? 3 : 1.2),
-        QBrush(idle ? kIdleGrey : kindColour(comp.kind)));
-    box->setPos(c);
-    box->setZValue(2);
-    box->setToolTip(QStringLiteral("%1 — %2%3")
-                        .arg(QString::fromStdString(comp.id), QString::fromStdString(comp.name),
-                             idle ? tr(" (idle in this mode)") : QString()));
-    auto* label = addSimpleText(QString::fromStdString(comp.id));
-    QFont bold = label->font();
-    bold.setBold(true);
-    label->setFont(bold);
-    label->setBrush(idle ? QColor(0x75, 0x75, 0x75) : Qt::black);
-    label->setPos(c - QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
-    label->setZValue(3);
-    if (comp.pump) {
-      // The pump sits in series at its side of the component; drawn as the
-      // usual circle with a triangle above the box.
-      bool driving = false;
-      if (modeView && modeIndex < static_cast<int>(arch.modes.size()))
-        for (const auto& g : arch.modes[static_cast<std::size_t>(modeIndex)].groups) driving |= g.pump == an.component;
-      const QPointF pc = c + QPointF(w / 2 - 2, -h / 2 - 2);
-      auto* pump = addEllipse(-7, -7, 14, 14, QPen(Qt::black, 1.2),
-                              QBrush(driving ? layoutColour(n.colour) : QColor(Qt::white)));
-      pump->setPos(pc);
-      pump->setZValue(4);
-      QPainterPath tri;
-      tri.moveTo(-3.5, 3);
-      tri.lineTo(3.5, 3);
-      tri.lineTo(0, -4);
-      tri.closeSubpath();
-      auto* mark = addPath(tri, QPen(Qt::black, 0.8), QBrush(Qt::black));
-      mark->setPos(pc);
-      mark->setZValue(5);
-      pump->setToolTip(tr("pump at the %1 of %2%3")
-                           .arg(comp.pump->side == PumpSide::Inlet ? tr("inlet") : tr("outlet"),
-                                QString::fromStdString(comp.id), driving ? tr(" — driving this group") : QString()));
-    }
-  }
+  dragged_ = false;  // placing the nodes above is no move of the user's
   setSceneRect(itemsBoundingRect().adjusted(-30, -30, 30, 30));
 }
 

@@ -2,6 +2,7 @@
 
 #include <QColor>
 #include <QGraphicsScene>
+#include <QPointF>
 #include <QString>
 #include <vector>
 
@@ -9,7 +10,12 @@
 #include "model/Project.h"
 #include "plant/ArchitectureLayout.h"
 
+class QGraphicsItem;
+class QGraphicsPathItem;
+
 namespace tmsarch::ui {
+
+class ArchitectureNodeItem;
 
 // How one coolant line is drawn, kept so that tests and tooltips can ask
 // what the picture shows.
@@ -31,6 +37,13 @@ struct DrawnLine {
 // components take the group's colour (the same component set the same colour
 // in every mode), idle components are grey, and every flowing line is
 // labelled with its flow in L/min and carries an arrow the way it flows.
+//
+// Scene coordinates are those of the saved node positions
+// (Architecture::positions) with y downwards: a node at saved (x, y) is at
+// scene (x, -y), so a drawing laid out again after a move stays where it was.
+// With movable nodes the user drags a node; its lines follow (their ends
+// move with the nodes, the curve bends between) and nodesMoved() tells when
+// the button is let go.
 class ArchitectureScene : public QGraphicsScene {
   Q_OBJECT
  public:
@@ -42,12 +55,47 @@ class ArchitectureScene : public QGraphicsScene {
   void showArchitecture(const Project& project, const Architecture& arch, int modeIndex,
                         const ArchitectureLayout& layout, const std::vector<double>& flows_Lpm);
   void showMessage(const QString& message);
+  void setNodesMovable(bool on);
 
   const std::vector<DrawnLine>& lines() const { return lines_; }
   QString errorText() const { return error_; }
+  // The item of a drawn node (null when not drawn) and the path of a drawn
+  // line (null when left out), as they are now.
+  QGraphicsItem* nodeItem(int archNode) const;
+  QGraphicsPathItem* lineItem(int archLine) const;
+  // Where every drawn node is now, in the frame of Architecture::positions.
+  std::vector<NodePosition> nodePositions() const;
+
+ signals:
+  // The user let go of a node they dragged.
+  void nodesMoved();
+
+ protected:
+  void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+  void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
 
  private:
+  struct ShownLine {
+    EdgeLayout edge;
+    std::vector<QPointF> spline;  // as laid out, in scene coordinates
+    int startNode = -1;           // the node the spline starts at
+    int endNode = -1;
+    std::vector<QGraphicsItem*> items;  // line, symbols, labels
+    QGraphicsPathItem* path = nullptr;
+  };
+
+  QPointF toScene(const LayoutPoint& p) const;
+  void drawLine(ShownLine& line);
+  void nodeMoved(int archNode);
+
   std::vector<DrawnLine> lines_;
+  std::vector<ShownLine> shownLines_;             // per line; empty spline when not drawn
+  std::vector<ArchitectureNodeItem*> nodeItems_;  // per node; null when not drawn
+  std::vector<QPointF> laidOut_;                  // per node: its centre as laid out
+  LayoutPoint origin_;
+  std::vector<std::vector<int>> linesAt_;  // per node: the drawn lines that end at it
+  bool movable_ = false;
+  bool dragged_ = false;  // a node moved since the button went down
   QString error_;
 };
 

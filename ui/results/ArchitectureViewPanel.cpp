@@ -8,11 +8,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPointer>
+#include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QThreadPool>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <iterator>
 
 #include "results/ArchitectureScene.h"
 #include "results/ModeChoice.h"
@@ -28,6 +30,7 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
       selection_(selection),
       mode_(new QComboBox),
       modeOnly_(new QCheckBox(tr("This mode &only"))),
+      reset_(new QPushButton(tr("&Reset layout"))),
       scene_(new ArchitectureScene(this)),
       view_(new ZoomableGraphicsView),
       info_(new QLabel),
@@ -40,6 +43,9 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
       tr("Leave out the branches the mode closes and lay out what remains, so that the mode's loops read at a "
          "glance"));
   modeOnly_->setEnabled(false);
+  reset_->setToolTip(tr("Forget where the nodes were dragged and let Graphviz place them all again"));
+  reset_->setEnabled(false);
+  scene_->setNodesMovable(true);
   view_->setScene(scene_);
   view_->setPanWithLeftButton(true);
   view_->setMinimumSize(240, 150);
@@ -56,6 +62,7 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
   top->addWidget(modeLabel);
   top->addWidget(mode_, 1);
   top->addWidget(modeOnly_);
+  top->addWidget(reset_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(top);
@@ -65,10 +72,29 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
 
   connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
     modeOnly_->setEnabled(shownMode() >= 0);
+    keepView_ = false;
     redraw();
   });
-  connect(modeOnly_, &QCheckBox::toggled, this, [this] { redraw(); });
-  connect(selection_, &ArchitectureSelection::currentChanged, this, [this] { redraw(); });
+  connect(modeOnly_, &QCheckBox::toggled, this, [this] {
+    keepView_ = false;
+    redraw();
+  });
+  connect(scene_, &ArchitectureScene::nodesMoved, this, &ArchitectureViewPanel::keepMovedNodes);
+  connect(reset_, &QPushButton::clicked, this, [this] { results_->setNodePositions(shown_, {}); });
+  connect(results_, &StudyResults::nodePositionsChanged, this, [this](int row) {
+    const ArchitectureResult* r = results_->at(row);
+    if (!r) return;
+    // Every drawing of the architecture is laid out again with the positions.
+    for (auto it = cache_.begin(); it != cache_.end();)
+      it = std::get<0>(it->first) == r->arch.id ? cache_.erase(it) : std::next(it);
+    if (row != shown_) return;
+    keepView_ = !r->arch.positions.empty();  // a reset shows the whole drawing again
+    redraw();
+  });
+  connect(selection_, &ArchitectureSelection::currentChanged, this, [this] {
+    keepView_ = false;
+    redraw();
+  });
   connect(results_, &StudyResults::reset, this, [this] {
     ++generation_;
     cache_.clear();
@@ -92,9 +118,29 @@ void ArchitectureViewPanel::fillModes() {
   modeOnly_->setEnabled(shownMode() >= 0);
 }
 
+void ArchitectureViewPanel::keepMovedNodes() {
+  const ArchitectureResult* r = results_->at(shown_);
+  if (!r) return;
+  // The nodes of this view where they are now; nodes it leaves out keep
+  // what they had.
+  std::vector<NodePosition> positions = r->arch.positions;
+  for (const NodePosition& moved : scene_->nodePositions()) {
+    auto it =
+        std::find_if(positions.begin(), positions.end(), [&](const NodePosition& p) { return p.node == moved.node; });
+    if (it != positions.end())
+      *it = moved;
+    else
+      positions.push_back(moved);
+  }
+  std::sort(positions.begin(), positions.end(),
+            [](const NodePosition& a, const NodePosition& b) { return a.node < b.node; });
+  results_->setNodePositions(shown_, std::move(positions));
+}
+
 void ArchitectureViewPanel::redraw() {
   shown_ = selection_->current();
   const ArchitectureResult* r = results_->at(shown_);
+  reset_->setEnabled(r && !r->arch.positions.empty());
   if (!r) {
     pending_ = false;
     scene_->showMessage(tr("Run a study and select an architecture."));
@@ -144,7 +190,9 @@ void ArchitectureViewPanel::draw(const Drawing& drawing) {
     scene_->showMessage(drawing.error);
   else
     scene_->showArchitecture(results_->project(), r->arch, m, drawing.layout, drawing.flows_Lpm);
-  view_->fitAll();
+  // Laid out again after a move, the drawing stays where the user has it.
+  if (!keepView_) view_->fitAll();
+  keepView_ = false;
   const Complexity& c = r->arch.complexity;
   QString text = tr("<b>%1</b>: %2 valves, %3 T-junctions, %4 crosses — complexity factor %5 (multi-way %6)")
                      .arg(QString::fromStdString(r->arch.id))

@@ -13,6 +13,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QPushButton;
 class QTableWidget;
 
 namespace tmsarch::ui {
@@ -24,7 +25,9 @@ class ZoomableGraphicsView;
 
 // The selected architecture drawn from its Graphviz layout, with a mode
 // selector (closed valves greyed, each group's loop in its colour, flows
-// from the hydraulic solution) and its valve schedule.
+// from the hydraulic solution) and its valve schedule. Nodes can be dragged;
+// where they are put is kept with the architecture (StudyResults::
+// setNodePositions) and every view and export of it uses it.
 class ArchitectureViewPanel : public QWidget {
   Q_OBJECT
  public:
@@ -33,6 +36,8 @@ class ArchitectureViewPanel : public QWidget {
   QComboBox* modeSelector() const { return mode_; }
   // "This mode only": the mode's closed branches left out, the rest laid out afresh.
   QCheckBox* modeOnly() const { return modeOnly_; }
+  // Forgets where the user put the nodes: Graphviz places them all again.
+  QPushButton* resetLayout() const { return reset_; }
   ArchitectureScene* scene() const { return scene_; }
   ZoomableGraphicsView* view() const { return view_; }
   QTableWidget* schedule() const { return schedule_; }
@@ -52,16 +57,19 @@ class ArchitectureViewPanel : public QWidget {
   void fillModes();
   void fillSchedule();
   void draw(const Drawing& drawing);
+  void keepMovedNodes();
 
   StudyResults* results_;
   ArchitectureSelection* selection_;
   int shown_ = -1;
   bool pending_ = false;
+  bool keepView_ = false;                                 // the next drawing is the same one laid out again: no refit
   int generation_ = 0;                                    // of the results: a new study invalidates the cache
   using DrawingKey = std::tuple<std::string, int, bool>;  // architecture id, mode, mode only
   std::map<DrawingKey, std::shared_ptr<const Drawing>> cache_;
   QComboBox* mode_;
   QCheckBox* modeOnly_;
+  QPushButton* reset_;
   ArchitectureScene* scene_;
   ZoomableGraphicsView* view_;
   QLabel* info_;

@@ -20,7 +20,7 @@ void StudyResults::add(const ArchitectureResult& result) {
 }
 
 void StudyResults::finish(const StudyResult& result) {
-  final_ = std::make_shared<const StudyResult>(result);
+  final_ = std::make_shared<StudyResult>(result);
   architectures_ = result.architectures;
   emit reset();
   emit finalized();
@@ -34,6 +34,17 @@ int StudyResults::rowOf(const std::string& architectureId) const {
   for (int r = 0; r < count(); ++r)
     if (architectures_[static_cast<std::size_t>(r)].arch.id == architectureId) return r;
   return -1;
+}
+
+void StudyResults::setNodePositions(int row, std::vector<NodePosition> positions) {
+  if (row < 0 || row >= count()) return;
+  Architecture& arch = architectures_[static_cast<std::size_t>(row)].arch;
+  if (arch.positions == positions) return;
+  if (final_)
+    for (ArchitectureResult& r : final_->architectures)
+      if (r.arch.id == arch.id) r.arch.positions = positions;
+  arch.positions = std::move(positions);
+  emit nodePositionsChanged(row);
 }
 
 std::optional<double> StudyResults::metric(int row, StudyMetric m) const {

@@ -33,6 +33,11 @@ class StudyResults : public QObject {
   bool isFinal() const { return final_ != nullptr; }
   const StudyResult* finalResult() const { return final_.get(); }
 
+  // Keeps where the user put the nodes of a row's architecture
+  // (Architecture::positions; empty: Graphviz places them again), in the
+  // final result too, so that every drawing and export of it uses them.
+  void setNodePositions(int row, std::vector<NodePosition> positions);
+
   // Metric value of a row (StudyMetrics.h); unset when unknown.
   std::optional<double> metric(int row, StudyMetric metric) const;
 
@@ -41,11 +46,12 @@ class StudyResults : public QObject {
   void architectureAboutToBeAdded(int row);
   void architectureAdded(int row);
   void finalized();
+  void nodePositionsChanged(int row);
 
  private:
   Project project_;
   std::vector<ArchitectureResult> architectures_;
-  std::shared_ptr<const StudyResult> final_;
+  std::shared_ptr<StudyResult> final_;
 };
 
 // Which architecture every view shows: the current one (table row, Pareto

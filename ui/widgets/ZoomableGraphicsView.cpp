@@ -69,7 +69,10 @@ void ZoomableGraphicsView::keyPressEvent(QKeyEvent* event) {
 }
 
 void ZoomableGraphicsView::mousePressEvent(QMouseEvent* event) {
-  const bool onBackground = !itemAt(event->pos()) || !(itemAt(event->pos())->flags() & QGraphicsItem::ItemIsMovable);
+  // A movable item (or a label on one) takes the drag; anything else pans.
+  bool onBackground = true;
+  for (QGraphicsItem* item = itemAt(event->pos()); item && onBackground; item = item->parentItem())
+    onBackground = !(item->flags() & QGraphicsItem::ItemIsMovable);
   if (event->button() == Qt::MiddleButton || (leftPans_ && event->button() == Qt::LeftButton && onBackground)) {
     panning_ = true;
     panButton_ = event->button();
