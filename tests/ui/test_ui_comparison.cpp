@@ -16,6 +16,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QTest>
+#include <algorithm>
 
 #include "UiTestSupport.h"
 #include "document/ProjectDocument.h"
@@ -340,6 +341,59 @@ class ComparisonTest : public QObject {
                             .arg(v->horizontalScrollBar()->minimum())
                             .arg(v->horizontalScrollBar()->maximum())));
     only->setChecked(false);
+  }
+
+  // The comparison has its own "this mode only": both drawings leave out
+  // the branches the mode closes, and the architecture view keeps its choice.
+  void comparisonModeOnlyLeavesClosedBranchesOutOfBothDrawings() {
+    MainWindow& w = *window_;
+    showStudy();
+    w.selection()->setCurrent(a_);
+    w.selection()->setCompare(b_);
+    ComparisonPanel* c = w.comparison();
+    w.drawingTabs()->setCurrentWidget(c);
+    QVERIFY(c->isComparing());
+    QCheckBox* only = c->modeOnly();
+    c->modeSelector()->setCurrentIndex(c->modeSelector()->findData(-1));
+    QVERIFY(!only->isEnabled());  // the plain architectures have no mode to keep
+    const Architecture* archs[2] = {&w.results()->at(a_)->arch, &w.results()->at(b_)->arch};
+    // Per side: the lines the mode closes.
+    auto closedIn = [&](const Architecture& arch, int modeIndex) {
+      for (const ModeRouting& m : arch.modes)
+        if (m.mode == project_.modes[static_cast<std::size_t>(modeIndex)].number) return m.closedValves;
+      return std::vector<int>{};
+    };
+    int modeIndex = -1;
+    for (int m = 0; m < static_cast<int>(project_.modes.size()) && modeIndex < 0; ++m)
+      if (!closedIn(*archs[0], m).empty() || !closedIn(*archs[1], m).empty()) modeIndex = m;
+    if (modeIndex < 0) QSKIP("neither compared architecture closes a valve in any mode");
+    c->modeSelector()->setCurrentIndex(c->modeSelector()->findData(modeIndex));
+    QVERIFY(only->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(!c->drawingPending(), 20000);
+    for (int side = 0; side < 2; ++side)
+      for (int l : closedIn(*archs[side], modeIndex))
+        QVERIFY(c->scene(side)->lines()[static_cast<std::size_t>(l)].shown);
+
+    QTest::mouseClick(only, Qt::LeftButton, Qt::NoModifier, QPoint(8, only->height() / 2));
+    QVERIFY(only->isChecked());
+    QVERIFY(c->showsModeOnly());
+    QTRY_VERIFY_WITH_TIMEOUT(!c->drawingPending(), 20000);
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<int> closed = closedIn(*archs[side], modeIndex);
+      const std::vector<DrawnLine>& lines = c->scene(side)->lines();
+      QCOMPARE(lines.size(), archs[side]->lines.size());
+      for (std::size_t l = 0; l < lines.size(); ++l)
+        QCOMPARE(lines[l].shown, std::find(closed.begin(), closed.end(), static_cast<int>(l)) == closed.end());
+    }
+    QVERIFY(!w.architectureView()->modeOnly()->isChecked());
+
+    // Unticked, every line is back.
+    QTest::mouseClick(only, Qt::LeftButton, Qt::NoModifier, QPoint(8, only->height() / 2));
+    QVERIFY(!c->showsModeOnly());
+    QTRY_VERIFY_WITH_TIMEOUT(!c->drawingPending(), 20000);
+    for (int side = 0; side < 2; ++side)
+      for (const DrawnLine& l : c->scene(side)->lines()) QVERIFY(l.shown);
+    w.selection()->setCompare(-1);
   }
 
   void ctrlClickOnTheParetoChartComparesTheTwoPoints() {

@@ -2,6 +2,7 @@
 
 #include <QAbstractItemView>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -12,6 +13,7 @@
 #include <QTableWidget>
 #include <QThreadPool>
 #include <QVBoxLayout>
+#include <iterator>
 
 #include "results/ArchitectureScene.h"
 #include "results/ModeChoice.h"
@@ -44,6 +46,7 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
       selection_(selection),
       title_(new QLabel),
       mode_(new QComboBox),
+      modeOnly_(new QCheckBox(tr("This mode o&nly"))),
       close_(new QPushButton(tr("Close comparison"))),
       table_(new QTableWidget),
       why_(new QLabel) {
@@ -53,6 +56,10 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
   title_->setTextFormat(Qt::RichText);
   mode_->setToolTip(tr("Both architectures are drawn in this mode"));
   mode_->setMinimumContentsLength(12);
+  modeOnly_->setToolTip(
+      tr("Leave out the branches the mode closes in both architectures and lay out what remains, so that the "
+         "mode's loops compare at a glance"));
+  modeOnly_->setEnabled(false);
   close_->setToolTip(tr("Stop comparing: show the current architecture alone"));
 
   auto* drawings = new QWidget;
@@ -75,6 +82,7 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
   modeLabel->setBuddy(mode_);
   modeRow->addWidget(modeLabel);
   modeRow->addWidget(mode_, 1);
+  modeRow->addWidget(modeOnly_);
   modeRow->addWidget(close_);
   auto* drawingsLayout = new QVBoxLayout(drawings);
   drawingsLayout->setContentsMargins(0, 0, 0, 0);
@@ -109,8 +117,22 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
 
   connect(close_, &QPushButton::clicked, this, [this] { selection_->setCompare(-1); });
   connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
+    modeOnly_->setEnabled(mode_->currentData().toInt() >= 0);
     redraw(0);
     redraw(1);
+  });
+  connect(modeOnly_, &QCheckBox::toggled, this, [this] {
+    redraw(0);
+    redraw(1);
+  });
+  // Nodes moved in the architecture view are drawn where they were put here too.
+  connect(results_, &StudyResults::nodePositionsChanged, this, [this](int row) {
+    const ArchitectureResult* r = results_->at(row);
+    if (!r) return;
+    for (auto it = cache_.begin(); it != cache_.end();)
+      it = std::get<0>(it->first) == r->arch.id ? cache_.erase(it) : std::next(it);
+    for (int side = 0; side < 2; ++side)
+      if (sides_[side].row == row) redraw(side);
   });
   connect(selection_, &ArchitectureSelection::currentChanged, this, &ComparisonPanel::refresh);
   connect(selection_, &ArchitectureSelection::compareChanged, this, &ComparisonPanel::refresh);
@@ -118,11 +140,16 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
     ++generation_;
     cache_.clear();
     fillModeChoice(mode_, results_->project());
+    modeOnly_->setEnabled(mode_->currentData().toInt() >= 0);
     refresh();
   });
   connect(results_, &StudyResults::finalized, this, &ComparisonPanel::refresh);
   fillModeChoice(mode_, results_->project());
   refresh();
+}
+
+bool ComparisonPanel::showsModeOnly() const {
+  return mode_->currentData().toInt() >= 0 && modeOnly_->isChecked();
 }
 
 bool ComparisonPanel::isComparing() const {
@@ -224,7 +251,8 @@ void ComparisonPanel::redraw(int side) {
   if (!r || !isComparing()) return;
   s.caption->setText(QStringLiteral("<b>%1</b>").arg(QString::fromStdString(r->arch.id)));
   const int m = mode_->currentData().toInt();
-  const auto key = std::make_pair(r->arch.id, m);
+  const bool only = showsModeOnly();
+  const DrawingKey key{r->arch.id, m, only};
   if (auto it = cache_.find(key); it != cache_.end()) {
     s.pending = false;
     draw(side, *it->second);
@@ -234,23 +262,25 @@ void ComparisonPanel::redraw(int side) {
   s.scene->showMessage(tr("laying out…"));
   QPointer<ComparisonPanel> self(this);
   const int generation = generation_;
-  QThreadPool::globalInstance()->start([self, side, generation, key, project = results_->project(), arch = r->arch, m] {
-    auto drawing = std::make_shared<const ModeDrawing>(computeModeDrawing(project, arch, m));
-    // Delivered on the GUI thread, where the QPointer check is safe.
-    QMetaObject::invokeMethod(
-        qApp,
-        [self, side, generation, key, drawing] {
-          if (!self || self->generation_ != generation) return;
-          self->cache_[key] = drawing;
-          Side& now = self->sides_[side];
-          const ArchitectureResult* shown = self->results_->at(now.row);
-          if (shown && shown->arch.id == key.first && self->mode_->currentData().toInt() == key.second) {
-            now.pending = false;
-            self->draw(side, *drawing);
-          }
-        },
-        Qt::QueuedConnection);
-  });
+  QThreadPool::globalInstance()->start(
+      [self, side, generation, key, project = results_->project(), arch = r->arch, m, only] {
+        auto drawing = std::make_shared<const ModeDrawing>(computeModeDrawing(project, arch, m, only));
+        // Delivered on the GUI thread, where the QPointer check is safe.
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, side, generation, key, drawing] {
+              if (!self || self->generation_ != generation) return;
+              self->cache_[key] = drawing;
+              Side& now = self->sides_[side];
+              const ArchitectureResult* shown = self->results_->at(now.row);
+              if (shown && shown->arch.id == std::get<0>(key) &&
+                  self->mode_->currentData().toInt() == std::get<1>(key) && self->showsModeOnly() == std::get<2>(key)) {
+                now.pending = false;
+                self->draw(side, *drawing);
+              }
+            },
+            Qt::QueuedConnection);
+      });
 }
 
 void ComparisonPanel::draw(int side, const ModeDrawing& drawing) {

@@ -5,12 +5,14 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "results/ArchitectureComparison.h"
 #include "results/ModeDrawing.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -44,6 +46,9 @@ class ComparisonPanel : public QWidget {
   bool isComparing() const;  // both architectures chosen and different
   QLabel* title() const { return title_; }
   QComboBox* modeSelector() const { return mode_; }
+  // "This mode only" for both drawings: the mode's closed branches left out.
+  QCheckBox* modeOnly() const { return modeOnly_; }
+  bool showsModeOnly() const;
   ArchitectureScene* scene(int side) const { return sides_[side].scene; }
   ZoomableGraphicsView* view(int side) const { return sides_[side].view; }
   QLabel* caption(int side) const { return sides_[side].caption; }
@@ -75,13 +80,15 @@ class ComparisonPanel : public QWidget {
   ArchitectureSelection* selection_;
   QLabel* title_;
   QComboBox* mode_;
+  QCheckBox* modeOnly_;
   QPushButton* close_;
   QTableWidget* table_;
   QLabel* why_;
   Side sides_[2];
   std::vector<ComparisonRow> rows_;
-  int generation_ = 0;  // of the results: a new study invalidates the cache
-  std::map<std::pair<std::string, int>, std::shared_ptr<const ModeDrawing>> cache_;  // (architecture id, mode)
+  int generation_ = 0;                                    // of the results: a new study invalidates the cache
+  using DrawingKey = std::tuple<std::string, int, bool>;  // architecture id, mode, mode only
+  std::map<DrawingKey, std::shared_ptr<const ModeDrawing>> cache_;
 };
 
 }  // namespace tmsarch::ui
