@@ -18,7 +18,7 @@ constexpr std::array<MetricInfo, 7> kMetrics = {{
     {StudyMetric::ComplexityFactor, "complexity_factor", "complexity factor", ""},
     {StudyMetric::MultiwayFactor, "multiway_factor", "complexity factor (multi-way valves)", ""},
     {StudyMetric::Valves, "valves", "in-line valves", ""},
-    {StudyMetric::Objective, "objective", "performance objective (Eq. 9)", ""},
+    {StudyMetric::Objective, "objective", "performance objective", ""},
     {StudyMetric::WeightedEnergy, "weighted_energy", "weighted energy, all scenarios", "kWh"},
     {StudyMetric::WeightedHeatTime, "weighted_t_heat", "weighted time to comfort", "s"},
     {StudyMetric::WeightedBatteryRise, "weighted_battery_rise", "weighted battery rise", "K"},

@@ -152,6 +152,11 @@ class ResultsTest : public QObject {
                       Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(chart->plot(), &hover);
     QCOMPARE(chart->hoverText(), QString("arch-020: complexity factor = 51, performance objective = 1.87"));
+    // The axis choices read as the hover text does, without equation numbers.
+    for (QComboBox* axis : {chart->xAxisChoice(), chart->yAxisChoice()})
+      for (int i = 0; i < axis->count(); ++i)
+        QVERIFY2(!axis->itemText(i).contains("Eq."), qPrintable(axis->itemText(i)));
+    QVERIFY(chart->yAxisChoice()->findText("performance objective") >= 0);
   }
 
   void editsMakeResultsOutOfDateAndNewClosesThem() {

@@ -5,7 +5,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -22,9 +21,6 @@ constexpr double kMargin = 0.08;  // of the data span, on each side of each axis
 QString metricText(StudyMetric m) {
   const std::string_view label = metricLabel(m), unit = metricUnit(m);
   QString text = QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
-  // The GUI does not send the user to the paper's equations.
-  static const QRegularExpression equation(QStringLiteral(R"(\s*\(Eq\.\s*\d+\))"));
-  text.remove(equation);
   if (!unit.empty())
     text += QStringLiteral(" [%1]").arg(QString::fromUtf8(unit.data(), static_cast<qsizetype>(unit.size())));
   return text;

@@ -188,6 +188,9 @@ TEST(StudyPipeline, WeightedScenarioSumsAsParetoAxes) {
   std::vector<bool> front = paretoFrontOver(p, r.architectures, StudyMetric::Valves, StudyMetric::WeightedHeatTime);
   EXPECT_EQ(front, std::vector<bool>({false, true, true, false, false}));
   EXPECT_EQ(metricFromKey(metricKey(StudyMetric::WeightedBatteryRise)), StudyMetric::WeightedBatteryRise);
+  // The labels are what a user reads (axis titles, hover text): no equation numbers.
+  EXPECT_EQ(metricLabel(StudyMetric::Objective), "performance objective");
+  for (StudyMetric m : allMetrics()) EXPECT_EQ(metricLabel(m).find("Eq."), std::string_view::npos) << metricLabel(m);
 }
 
 TEST(StudyPipeline, TimeSeriesDetailKeepsTheColumnsAsked) {
