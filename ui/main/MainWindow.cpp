@@ -103,9 +103,10 @@ MainWindow::MainWindow(QWidget* parent)
   seriesArea->setFrameShape(QFrame::NoFrame);
   seriesArea->setMinimumHeight(140);
   right->addWidget(seriesArea);
-  // The drawing with its schedule needs more height than the time series.
-  right->setStretchFactor(0, 3);
-  right->setStretchFactor(1, 2);
+  // The drawing and the time series share the height: with less, the time
+  // series' lower axis fell below its scroll area at 1280x800.
+  right->setStretchFactor(0, 1);
+  right->setStretchFactor(1, 1);
   auto* resultsSplitter = new QSplitter;
   resultsSplitter->addWidget(left);
   resultsSplitter->addWidget(right);

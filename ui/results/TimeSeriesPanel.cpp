@@ -112,7 +112,9 @@ TimeSeriesPanel::TimeSeriesPanel(StudyResults* results, ArchitectureSelection* s
   layout->addLayout(bar);
   layout->addWidget(plot_, 1);
   layout->addWidget(message_);
-  plot_->setMinimumSize(300, 320);
+  // Low enough that both plots and the time axis's label fit the results
+  // tab's lower right at 1280x800 without scrolling.
+  plot_->setMinimumSize(300, 250);
 
   // Temperatures above, compressor power below, sharing the time axis.
   plot_->axisRect()->axis(QCPAxis::atLeft)->setLabel(tr("temperature [°C]"));
