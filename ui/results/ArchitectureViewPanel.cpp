@@ -38,7 +38,7 @@ ArchitectureViewPanel::ArchitectureViewPanel(StudyResults* results, Architecture
   mode_->setToolTip(
       tr("Show the architecture in one operating mode: closed valves grey, each coolant group's loop "
          "in its own colour, flows in L/min"));
-  mode_->setMinimumContentsLength(16);
+  mode_->setMinimumContentsLength(10);  // with the options beside it, the tab fits a 1024-pixel window
   modeOnly_->setToolTip(
       tr("Leave out the branches the mode closes and lay out what remains, so that the mode's loops read at a "
          "glance"));

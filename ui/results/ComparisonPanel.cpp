@@ -55,7 +55,7 @@ ComparisonPanel::ComparisonPanel(StudyResults* results, ArchitectureSelection* s
   title_->setWordWrap(true);
   title_->setTextFormat(Qt::RichText);
   mode_->setToolTip(tr("Both architectures are drawn in this mode"));
-  mode_->setMinimumContentsLength(12);
+  mode_->setMinimumContentsLength(6);  // with "this mode only" beside it, the tab fits a 1024-pixel window
   modeOnly_->setToolTip(
       tr("Leave out the branches the mode closes in both architectures and lay out what remains, so that the "
          "mode's loops compare at a glance"));
