@@ -18,12 +18,12 @@ add_library(tmsarch_cli_commands STATIC
   StudyCommand.cpp
   ExplainCommand.cpp
 )
-target_include_directories(tmsarch_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(tmsarch_cli_commands PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(tmsarch_cli_commands PUBLIC tmsarch_core PRIVATE tmsarch_warnings)
 
 # The study command writes the PDF report when the Qt report library is built.
-if(TARGET tmsarch_report)
-  target_link_libraries(tmsarch_cli_commands PRIVATE tmsarch_report)
+if(TARGET tmsarch_pdf)
+  target_link_libraries(tmsarch_cli_commands PRIVATE tmsarch_pdf)
   target_compile_definitions(tmsarch_cli_commands PRIVATE TMSARCH_HAVE_REPORT_PDF)
 endif()
 

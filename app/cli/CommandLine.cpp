@@ -1,11 +1,11 @@
-#include "CommandLine.h"
+#include "app/cli/CommandLine.h"
 
 #include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
 
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch::cli {
 

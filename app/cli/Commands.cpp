@@ -1,11 +1,11 @@
-#include "Commands.h"
+#include "app/cli/Commands.h"
 
 #include <iomanip>
 #include <new>
 #include <ostream>
 
-#include "CommandLine.h"
-#include "model/Diagnostic.h"
+#include "app/cli/CommandLine.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch::cli {
 

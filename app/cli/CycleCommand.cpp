@@ -1,12 +1,12 @@
 #include <iomanip>
 #include <ostream>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/Diagnostic.h"
-#include "sim/DriveCycle.h"
-#include "sim/StandardCycles.h"
-#include "study/ScenarioCycles.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/StandardCycles.h"
+#include "core/study/ScenarioCycles.h"
 
 namespace tmsarch::cli {
 

@@ -9,18 +9,18 @@
 #include <ostream>
 #include <thread>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "InterruptGuard.h"
-#include "ReasonTally.h"
-#include "SamplingOptions.h"
-#include "enumerate/Enumerator.h"
-#include "hydraulics/FlowCheckedValves.h"
-#include "model/ArchitectureFile.h"
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "study/EnumerationFiles.h"
-#include "study/StudyDirectory.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "app/cli/InterruptGuard.h"
+#include "app/cli/ReasonTally.h"
+#include "app/cli/SamplingOptions.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/hydraulics/FlowCheckedValves.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/EnumerationFiles.h"
+#include "core/study/StudyDirectory.h"
 
 namespace tmsarch::cli {
 

@@ -5,13 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "study/FrontExplanation.h"
-#include "study/FrontExplanationReport.h"
-#include "study/StudyDirectoryReader.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/report/FrontExplanationReport.h"
+#include "core/study/FrontExplanation.h"
+#include "core/study/StudyDirectoryReader.h"
 
 namespace tmsarch::cli {
 

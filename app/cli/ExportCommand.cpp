@@ -3,11 +3,11 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/ArchitectureFile.h"
-#include "model/Diagnostic.h"
-#include "study/ArchitectureExport.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/ArchitectureExport.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "InterruptGuard.h"
+#include "app/cli/InterruptGuard.h"
 
 namespace tmsarch::cli {
 namespace {

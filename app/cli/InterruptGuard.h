@@ -2,7 +2,7 @@
 
 #include <csignal>
 
-#include "model/Progress.h"
+#include "core/model/Progress.h"
 
 namespace tmsarch::cli {
 

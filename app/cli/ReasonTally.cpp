@@ -1,4 +1,4 @@
-#include "ReasonTally.h"
+#include "app/cli/ReasonTally.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,10 +1,10 @@
-#include "SamplingOptions.h"
+#include "app/cli/SamplingOptions.h"
 
 #include <algorithm>
 #include <limits>
 #include <thread>
 
-#include "model/ProjectSchema.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch::cli {
 

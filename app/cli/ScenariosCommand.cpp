@@ -2,12 +2,12 @@
 #include <ostream>
 #include <sstream>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/ClimatePresets.h"
-#include "model/CycleNames.h"
-#include "model/Diagnostic.h"
-#include "model/ProjectFile.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/ClimatePresets.h"
+#include "core/model/CycleNames.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch::cli {
 namespace {

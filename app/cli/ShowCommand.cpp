@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/ModeAnalysis.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/ModeAnalysis.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -4,19 +4,19 @@
 #include <ostream>
 #include <sstream>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "model/ArchitectureFile.h"
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "plant/PlantBuilder.h"
-#include "sim/DriveCycle.h"
-#include "sim/Simulator.h"
-#include "sim/StandardCycles.h"
-#include "sim/TimeSeriesCsv.h"
-#include "study/ResultsFiles.h"
-#include "study/ScenarioCycles.h"
-#include "verify/Verifier.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/Simulator.h"
+#include "core/sim/StandardCycles.h"
+#include "core/sim/TimeSeriesCsv.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/ScenarioCycles.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -1,8 +1,8 @@
-#include "UncertaintyOptions.h"
+#include "app/cli/UncertaintyOptions.h"
 
 #include <limits>
 
-#include "model/ProjectSchema.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch::cli {
 

@@ -4,7 +4,7 @@
 #include <iosfwd>
 #include <optional>
 
-#include "CommandLine.h"
+#include "app/cli/CommandLine.h"
 
 namespace tmsarch::cli {
 

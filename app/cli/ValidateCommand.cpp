@@ -1,11 +1,11 @@
 #include <filesystem>
 #include <ostream>
 
-#include "model/Diagnostic.h"
-#include "study/ScenarioCycles.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/ScenarioCycles.h"
 
-#include "CommandLine.h"
-#include "Commands.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
 
 namespace tmsarch::cli {
 

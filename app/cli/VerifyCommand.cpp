@@ -1,11 +1,11 @@
 #include <ostream>
 
-#include "CommandLine.h"
-#include "Commands.h"
-#include "ReasonTally.h"
-#include "model/ArchitectureFile.h"
-#include "model/Diagnostic.h"
-#include "verify/Verifier.h"
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "app/cli/ReasonTally.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch::cli {
 

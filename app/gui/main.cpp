@@ -3,7 +3,7 @@
 #include <QScreen>
 #include <QStringList>
 
-#include "main/MainWindow.h"
+#include "ui/main/MainWindow.h"
 
 // The desktop application: `tmsarch [PROJECT]` opens the project, or the
 // embedded default project (the paper setup) when none is given;

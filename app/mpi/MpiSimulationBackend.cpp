@@ -1,4 +1,4 @@
-#include "MpiSimulationBackend.h"
+#include "app/mpi/MpiSimulationBackend.h"
 
 #include <mpi.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "study/ScenarioResultCodec.h"
+#include "core/study/ScenarioResultCodec.h"
 
 namespace tmsarch::mpi {
 namespace {

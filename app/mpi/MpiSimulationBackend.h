@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "study/SimulationBackend.h"
+#include "core/study/SimulationBackend.h"
 
 namespace tmsarch::mpi {
 

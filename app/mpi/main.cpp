@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "Commands.h"
-#include "MpiSimulationBackend.h"
-#include "StudyCommandHooks.h"
+#include "app/cli/Commands.h"
+#include "app/cli/StudyCommandHooks.h"
+#include "app/mpi/MpiSimulationBackend.h"
 
 // tmsarch-mpi [study options]: `tmsarch-cli study` with the simulations
 // spread over the MPI ranks (README, "Across machines with MPI"). Rank 0

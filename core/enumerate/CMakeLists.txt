@@ -10,5 +10,5 @@ add_library(tmsarch_enumerate STATIC
   SequenceRunner.h SequenceRunner.cpp
   ExhaustiveSearch.h ExhaustiveSearch.cpp
 )
-target_include_directories(tmsarch_enumerate PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_include_directories(tmsarch_enumerate PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(tmsarch_enumerate PUBLIC tmsarch_model Threads::Threads PRIVATE PkgConfig::NAUTY tmsarch_warnings)

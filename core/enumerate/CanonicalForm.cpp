@@ -1,4 +1,4 @@
-#include "enumerate/CanonicalForm.h"
+#include "core/enumerate/CanonicalForm.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "model/Architecture.h"
+#include "core/model/Architecture.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "enumerate/Coverage.h"
+#include "core/enumerate/Coverage.h"
 
 #include <cmath>
 #include <stdexcept>

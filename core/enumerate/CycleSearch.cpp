@@ -1,4 +1,4 @@
-#include "enumerate/CycleSearch.h"
+#include "core/enumerate/CycleSearch.h"
 
 #include <algorithm>
 #include <array>

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "enumerate/PortGraph.h"
+#include "core/enumerate/PortGraph.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "enumerate/Enumerator.h"
+#include "core/enumerate/Enumerator.h"
 
 #include <algorithm>
 #include <atomic>
@@ -10,12 +10,12 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "enumerate/CanonicalForm.h"
-#include "enumerate/ExhaustiveSearch.h"
-#include "enumerate/Reduction.h"
-#include "enumerate/SequenceRunner.h"
-#include "enumerate/SplitMix.h"
-#include "model/Diagnostic.h"
+#include "core/enumerate/CanonicalForm.h"
+#include "core/enumerate/ExhaustiveSearch.h"
+#include "core/enumerate/Reduction.h"
+#include "core/enumerate/SequenceRunner.h"
+#include "core/enumerate/SplitMix.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 

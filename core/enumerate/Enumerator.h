@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Progress.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Progress.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

@@ -1,8 +1,8 @@
-#include "enumerate/ExhaustiveSearch.h"
+#include "core/enumerate/ExhaustiveSearch.h"
 
 #include <algorithm>
 
-#include "enumerate/SplitMix.h"
+#include "core/enumerate/SplitMix.h"
 
 namespace tmsarch {
 

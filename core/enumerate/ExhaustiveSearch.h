@@ -7,9 +7,9 @@
 #include <unordered_set>
 #include <vector>
 
-#include "enumerate/SequenceRunner.h"
-#include "model/Progress.h"
-#include "model/StudySettings.h"
+#include "core/enumerate/SequenceRunner.h"
+#include "core/model/Progress.h"
+#include "core/model/StudySettings.h"
 
 namespace tmsarch {
 

@@ -1,8 +1,8 @@
-#include "enumerate/ModeRouter.h"
+#include "core/enumerate/ModeRouter.h"
 
 #include <algorithm>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 

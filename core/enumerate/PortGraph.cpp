@@ -1,4 +1,4 @@
-#include "enumerate/PortGraph.h"
+#include "core/enumerate/PortGraph.h"
 
 #include <bit>
 

@@ -1,4 +1,4 @@
-#include "enumerate/Reduction.h"
+#include "core/enumerate/Reduction.h"
 
 #include <algorithm>
 #include <bit>

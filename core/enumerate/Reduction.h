@@ -2,11 +2,11 @@
 
 #include <vector>
 
-#include "enumerate/ModeRouter.h"
-#include "enumerate/PortGraph.h"
-#include "model/Architecture.h"
-#include "model/ModeAnalysis.h"
-#include "model/Project.h"
+#include "core/enumerate/ModeRouter.h"
+#include "core/enumerate/PortGraph.h"
+#include "core/model/Architecture.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

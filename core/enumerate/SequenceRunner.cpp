@@ -1,4 +1,4 @@
-#include "enumerate/SequenceRunner.h"
+#include "core/enumerate/SequenceRunner.h"
 
 #include <algorithm>
 

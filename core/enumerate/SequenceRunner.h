@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "enumerate/ModeRouter.h"
-#include "enumerate/PortGraph.h"
-#include "model/ModeAnalysis.h"
-#include "model/Project.h"
+#include "core/enumerate/ModeRouter.h"
+#include "core/enumerate/PortGraph.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

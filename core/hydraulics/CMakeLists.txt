@@ -4,7 +4,7 @@ add_library(tmsarch_hydraulics STATIC
   LineFlows.h LineFlows.cpp
   FlowCheckedValves.h FlowCheckedValves.cpp
 )
-target_include_directories(tmsarch_hydraulics PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_include_directories(tmsarch_hydraulics PUBLIC "${PROJECT_SOURCE_DIR}")
 # The plant stage comes first in the pipeline: lineFlowsInMode builds the plant,
 # and the flow-checked valve placement re-places valves through it.
 target_link_libraries(tmsarch_hydraulics PUBLIC tmsarch_model tmsarch_plant PRIVATE Eigen3::Eigen tmsarch_warnings)

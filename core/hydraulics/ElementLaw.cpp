@@ -1,9 +1,9 @@
-#include "hydraulics/ElementLaw.h"
+#include "core/hydraulics/ElementLaw.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "model/Units.h"
+#include "core/model/Units.h"
 
 namespace tmsarch {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
 
 namespace tmsarch {
 

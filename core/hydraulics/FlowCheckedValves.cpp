@@ -1,15 +1,15 @@
-#include "hydraulics/FlowCheckedValves.h"
+#include "core/hydraulics/FlowCheckedValves.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Units.h"
-#include "plant/PlantBuilder.h"
-#include "valves/ValvePlacer.h"
-#include "valves/ValveProblem.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Units.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/valves/ValvePlacer.h"
+#include "core/valves/ValveProblem.h"
 
 namespace tmsarch {
 namespace {

@@ -1,4 +1,4 @@
-#include "hydraulics/HydraulicSolver.h"
+#include "core/hydraulics/HydraulicSolver.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "hydraulics/ElementLaw.h"
+#include "core/hydraulics/ElementLaw.h"
 
 namespace tmsarch {
 namespace {

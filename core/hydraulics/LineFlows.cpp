@@ -1,11 +1,11 @@
-#include "hydraulics/LineFlows.h"
+#include "core/hydraulics/LineFlows.h"
 
 #include <cmath>
 #include <exception>
 
-#include "model/Diagnostic.h"
-#include "model/Units.h"
-#include "plant/PlantBuilder.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Units.h"
+#include "core/plant/PlantBuilder.h"
 
 namespace tmsarch {
 

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "model/ArchitectureFile.h"
+#include "core/model/ArchitectureFile.h"
 
 #include <cmath>
 #include <map>
@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/AtomicFile.h"
-#include "model/JsonReader.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/JsonReader.h"
 
 namespace tmsarch {
 namespace {

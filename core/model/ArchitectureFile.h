@@ -5,8 +5,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

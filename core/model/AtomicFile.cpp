@@ -1,4 +1,4 @@
-#include "model/AtomicFile.h"
+#include "core/model/AtomicFile.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

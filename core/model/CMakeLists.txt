@@ -23,5 +23,5 @@ add_library(tmsarch_model STATIC
   Units.h
 )
 tmsarch_embed_file(tmsarch_model "${PROJECT_SOURCE_DIR}/resources/default-project.json" defaultProjectJson)
-target_include_directories(tmsarch_model PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_include_directories(tmsarch_model PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(tmsarch_model PUBLIC nlohmann_json::nlohmann_json PRIVATE tmsarch_warnings)

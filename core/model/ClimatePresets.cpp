@@ -1,9 +1,9 @@
-#include "model/ClimatePresets.h"
+#include "core/model/ClimatePresets.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

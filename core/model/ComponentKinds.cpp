@@ -1,4 +1,4 @@
-#include "model/ComponentKinds.h"
+#include "core/model/ComponentKinds.h"
 
 #include <array>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/Component.h"
+#include "core/model/Component.h"
 
 namespace tmsarch {
 

@@ -1,8 +1,8 @@
-#include "model/CycleNames.h"
+#include "core/model/CycleNames.h"
 
 #include <cctype>
 
-#include "model/JsonReader.h"
+#include "core/model/JsonReader.h"
 
 namespace tmsarch {
 namespace {

@@ -1,4 +1,4 @@
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "model/JsonReader.h"
+#include "core/model/JsonReader.h"
 
 #include <algorithm>
 #include <cmath>

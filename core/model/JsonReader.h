@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 

@@ -1,11 +1,11 @@
-#include "model/ModeAnalysis.h"
+#include "core/model/ModeAnalysis.h"
 
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "model/Diagnostic.h"
-#include "model/Mode.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Mode.h"
 
 namespace tmsarch {
 

@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "model/Component.h"
-#include "model/MetricBrush.h"
-#include "model/Mode.h"
-#include "model/Scenario.h"
-#include "model/SimulationParameters.h"
-#include "model/StudySettings.h"
-#include "model/Uncertainty.h"
+#include "core/model/Component.h"
+#include "core/model/MetricBrush.h"
+#include "core/model/Mode.h"
+#include "core/model/Scenario.h"
+#include "core/model/SimulationParameters.h"
+#include "core/model/StudySettings.h"
+#include "core/model/Uncertainty.h"
 
 namespace tmsarch {
 

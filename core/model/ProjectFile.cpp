@@ -1,4 +1,4 @@
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
 
 #include <cerrno>
 #include <cstring>
@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/AtomicFile.h"
-#include "model/JsonReader.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/JsonReader.h"
 
 namespace tmsarch::embedded {
 std::string_view defaultProjectJson();

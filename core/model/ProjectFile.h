@@ -6,8 +6,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "model/Diagnostic.h"
-#include "model/Project.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

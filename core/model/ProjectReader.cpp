@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/ComponentKinds.h"
-#include "model/JsonReader.h"
-#include "model/ProjectFile.h"
-#include "model/ProjectSchema.h"
-#include "model/ProjectValidator.h"
+#include "core/model/ComponentKinds.h"
+#include "core/model/JsonReader.h"
+#include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
+#include "core/model/ProjectValidator.h"
 
 namespace tmsarch {
 namespace {

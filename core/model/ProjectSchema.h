@@ -7,12 +7,12 @@
 #include <cstddef>
 #include <limits>
 
-#include "model/Component.h"
-#include "model/Mode.h"
-#include "model/Scenario.h"
-#include "model/SimulationParameters.h"
-#include "model/StudySettings.h"
-#include "model/Uncertainty.h"
+#include "core/model/Component.h"
+#include "core/model/Mode.h"
+#include "core/model/Scenario.h"
+#include "core/model/SimulationParameters.h"
+#include "core/model/StudySettings.h"
+#include "core/model/Uncertainty.h"
 
 namespace tmsarch::schema {
 

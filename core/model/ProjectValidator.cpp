@@ -1,16 +1,16 @@
-#include "model/ProjectValidator.h"
+#include "core/model/ProjectValidator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "model/ComponentKinds.h"
-#include "model/CycleNames.h"
-#include "model/JsonReader.h"
-#include "model/ModeAnalysis.h"
-#include "model/ProjectFile.h"
-#include "model/ProjectSchema.h"
+#include "core/model/ComponentKinds.h"
+#include "core/model/CycleNames.h"
+#include "core/model/JsonReader.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch {
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Diagnostic.h"
-#include "model/Project.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

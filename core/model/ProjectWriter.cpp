@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/ComponentKinds.h"
-#include "model/ProjectFile.h"
-#include "model/ProjectSchema.h"
+#include "core/model/ComponentKinds.h"
+#include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch {
 namespace {

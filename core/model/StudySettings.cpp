@@ -1,6 +1,6 @@
-#include "model/StudySettings.h"
+#include "core/model/StudySettings.h"
 
-#include "model/ProjectSchema.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch {
 

@@ -1,12 +1,12 @@
-#include "plant/ArchitectureCsv.h"
+#include "core/plant/ArchitectureCsv.h"
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-#include "model/ArchitectureFile.h"
-#include "plant/GroupComponentSet.h"
-#include "plant/NumberedLabel.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/plant/GroupComponentSet.h"
+#include "core/plant/NumberedLabel.h"
 
 namespace tmsarch {
 namespace {

@@ -1,4 +1,4 @@
-#include "plant/ArchitectureDot.h"
+#include "core/plant/ArchitectureDot.h"
 
 #include <graphviz/gvc.h>
 #include <unistd.h>
@@ -13,12 +13,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/ArchitectureFile.h"
-#include "plant/ArchitectureLayout.h"
-#include "plant/GraphvizLayout.h"
-#include "plant/GraphvizLock.h"
-#include "plant/NumberedLabel.h"
-#include "plant/SvgValveSymbols.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/plant/ArchitectureLayout.h"
+#include "core/plant/GraphvizLayout.h"
+#include "core/plant/GraphvizLock.h"
+#include "core/plant/NumberedLabel.h"
+#include "core/plant/SvgValveSymbols.h"
 
 namespace tmsarch {
 namespace {

@@ -1,13 +1,13 @@
-#include "plant/ArchitectureGraphml.h"
+#include "core/plant/ArchitectureGraphml.h"
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-#include "model/ArchitectureFile.h"
-#include "model/ComponentKinds.h"
-#include "plant/GroupComponentSet.h"
-#include "plant/NumberedLabel.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/ComponentKinds.h"
+#include "core/plant/GroupComponentSet.h"
+#include "core/plant/NumberedLabel.h"
 
 namespace tmsarch {
 namespace {

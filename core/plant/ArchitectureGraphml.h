@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "plant/ExportedMode.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/plant/ExportedMode.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "plant/ArchitectureLayout.h"
+#include "core/plant/ArchitectureLayout.h"
 
 #include <graphviz/gvc.h>
 
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/ArchitectureFile.h"
-#include "plant/GraphvizLayout.h"
-#include "plant/GraphvizLock.h"
-#include "plant/NumberedLabel.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/plant/GraphvizLayout.h"
+#include "core/plant/GraphvizLock.h"
+#include "core/plant/NumberedLabel.h"
 
 namespace tmsarch {
 namespace {

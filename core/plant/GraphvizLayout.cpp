@@ -1,4 +1,4 @@
-#include "plant/GraphvizLayout.h"
+#include "core/plant/GraphvizLayout.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "plant/GraphvizLock.h"
+#include "core/plant/GraphvizLock.h"
 
 namespace tmsarch {
 

@@ -1,12 +1,12 @@
-#include "plant/PlantBuilder.h"
+#include "core/plant/PlantBuilder.h"
 
 #include <algorithm>
 #include <deque>
 #include <limits>
 
-#include "model/Diagnostic.h"
-#include "plant/NumberedLabel.h"
-#include "valves/ArchitectureComplexity.h"
+#include "core/model/Diagnostic.h"
+#include "core/plant/NumberedLabel.h"
+#include "core/valves/ArchitectureComplexity.h"
 
 namespace tmsarch {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
 
 namespace tmsarch {
 

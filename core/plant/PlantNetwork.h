@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "model/Architecture.h"
+#include "core/model/Architecture.h"
 
 namespace tmsarch {
 

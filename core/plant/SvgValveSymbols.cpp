@@ -1,4 +1,4 @@
-#include "plant/SvgValveSymbols.h"
+#include "core/plant/SvgValveSymbols.h"
 
 #include <sstream>
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/ArchitectureLayout.h"
+#include "core/plant/ArchitectureLayout.h"
 
 namespace tmsarch {
 

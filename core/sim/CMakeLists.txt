@@ -34,7 +34,7 @@ tmsarch_embed_file(tmsarch_sim "${PROJECT_SOURCE_DIR}/resources/cycles/UDDS.csv"
 tmsarch_embed_file(tmsarch_sim "${PROJECT_SOURCE_DIR}/resources/cycles/HWFET.csv" cycleHwfetCsv)
 tmsarch_embed_file(tmsarch_sim "${PROJECT_SOURCE_DIR}/resources/cycles/US06.csv" cycleUs06Csv)
 tmsarch_embed_file(tmsarch_sim "${PROJECT_SOURCE_DIR}/resources/cycles/WLTC3b.csv" cycleWltc3bCsv)
-target_include_directories(tmsarch_sim PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_include_directories(tmsarch_sim PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(tmsarch_sim
   PUBLIC tmsarch_hydraulics tmsarch_model
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse Eigen3::Eigen tmsarch_warnings)

@@ -1,4 +1,4 @@
-#include "sim/CoolantNetwork.h"
+#include "core/sim/CoolantNetwork.h"
 
 #include <algorithm>
 #include <cmath>

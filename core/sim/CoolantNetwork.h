@@ -4,10 +4,10 @@
 #include <utility>
 #include <vector>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/SparsityBuilder.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/SparsityBuilder.h"
 
 namespace tmsarch {
 

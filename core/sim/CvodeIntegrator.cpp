@@ -1,4 +1,4 @@
-#include "sim/CvodeIntegrator.h"
+#include "core/sim/CvodeIntegrator.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/FastSerialVector.h"
+#include "core/sim/FastSerialVector.h"
 
 namespace tmsarch {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/SparsityBuilder.h"
+#include "core/sim/SparsityBuilder.h"
 
 namespace tmsarch {
 

@@ -1,7 +1,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/DriveCycle.h"
+#include "core/sim/DriveCycle.h"
 
 namespace tmsarch {
 namespace {

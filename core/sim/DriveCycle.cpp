@@ -1,4 +1,4 @@
-#include "sim/DriveCycle.h"
+#include "core/sim/DriveCycle.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

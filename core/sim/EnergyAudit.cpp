@@ -1,4 +1,4 @@
-#include "sim/EnergyAudit.h"
+#include "core/sim/EnergyAudit.h"
 
 #include <algorithm>
 #include <cmath>

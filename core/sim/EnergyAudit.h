@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/TimeSeries.h"
+#include "core/sim/TimeSeries.h"
 
 namespace tmsarch {
 

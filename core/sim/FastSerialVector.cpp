@@ -1,4 +1,4 @@
-#include "sim/FastSerialVector.h"
+#include "core/sim/FastSerialVector.h"
 
 #include <nvector/nvector_serial.h>
 

@@ -1,10 +1,10 @@
-#include "sim/GroupFlows.h"
+#include "core/sim/GroupFlows.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "model/Units.h"
+#include "core/model/Units.h"
 
 namespace tmsarch {
 

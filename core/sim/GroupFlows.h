@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/ScenarioResult.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "sim/ModeSelector.h"
+#include "core/sim/ModeSelector.h"
 
 #include <cmath>
 #include <limits>

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "model/Mode.h"
+#include "core/model/Mode.h"
 
 namespace tmsarch {
 

@@ -1,9 +1,9 @@
-#include "sim/ScenarioRecorder.h"
+#include "core/sim/ScenarioRecorder.h"
 
 #include <cmath>
 #include <set>
 
-#include "model/Units.h"
+#include "core/model/Units.h"
 
 namespace tmsarch {
 namespace {

@@ -3,10 +3,10 @@
 #include <map>
 #include <vector>
 
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/ScenarioResult.h"
-#include "sim/ThermalModel.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/ScenarioResult.h"
+#include "core/sim/ThermalModel.h"
 
 namespace tmsarch {
 

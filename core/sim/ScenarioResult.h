@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Scenario.h"
-#include "sim/TimeSeries.h"
+#include "core/model/Scenario.h"
+#include "core/sim/TimeSeries.h"
 
 namespace tmsarch {
 

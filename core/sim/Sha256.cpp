@@ -1,4 +1,4 @@
-#include "sim/Sha256.h"
+#include "core/sim/Sha256.h"
 
 #include <array>
 #include <cstdint>

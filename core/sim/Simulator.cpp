@@ -1,4 +1,4 @@
-#include "sim/Simulator.h"
+#include "core/sim/Simulator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +6,15 @@
 #include <set>
 #include <stdexcept>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "sim/CvodeIntegrator.h"
-#include "sim/EnergyAudit.h"
-#include "sim/GroupFlows.h"
-#include "sim/ModeSelector.h"
-#include "sim/PiController.h"
-#include "sim/ScenarioRecorder.h"
-#include "sim/ThermalModel.h"
-#include "sim/devices/Heater.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/sim/CvodeIntegrator.h"
+#include "core/sim/EnergyAudit.h"
+#include "core/sim/GroupFlows.h"
+#include "core/sim/ModeSelector.h"
+#include "core/sim/PiController.h"
+#include "core/sim/ScenarioRecorder.h"
+#include "core/sim/ThermalModel.h"
+#include "core/sim/devices/Heater.h"
 
 namespace tmsarch {
 namespace {

@@ -1,11 +1,11 @@
 #pragma once
 
-#include "model/Architecture.h"
-#include "model/Progress.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/DriveCycle.h"
-#include "sim/ScenarioResult.h"
+#include "core/model/Architecture.h"
+#include "core/model/Progress.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

@@ -1,10 +1,10 @@
-#include "sim/StandardCycles.h"
+#include "core/sim/StandardCycles.h"
 
 #include <optional>
 
-#include "model/CycleNames.h"
-#include "model/Diagnostic.h"
-#include "sim/Sha256.h"
+#include "core/model/CycleNames.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/Sha256.h"
 
 namespace tmsarch {
 

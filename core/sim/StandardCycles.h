@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/DriveCycle.h"
+#include "core/sim/DriveCycle.h"
 
 namespace tmsarch {
 

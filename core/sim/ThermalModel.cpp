@@ -1,18 +1,18 @@
-#include "sim/ThermalModel.h"
+#include "core/sim/ThermalModel.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/ComponentKinds.h"
-#include "sim/VehicleModel.h"
-#include "sim/devices/Battery.h"
-#include "sim/devices/Cabin.h"
-#include "sim/devices/Drivetrain.h"
-#include "sim/devices/HeatPump.h"
-#include "sim/devices/HeatSource.h"
-#include "sim/devices/Heater.h"
-#include "sim/devices/PumpWork.h"
-#include "sim/devices/Radiator.h"
+#include "core/model/ComponentKinds.h"
+#include "core/sim/VehicleModel.h"
+#include "core/sim/devices/Battery.h"
+#include "core/sim/devices/Cabin.h"
+#include "core/sim/devices/Drivetrain.h"
+#include "core/sim/devices/HeatPump.h"
+#include "core/sim/devices/HeatSource.h"
+#include "core/sim/devices/Heater.h"
+#include "core/sim/devices/PumpWork.h"
+#include "core/sim/devices/Radiator.h"
 
 namespace tmsarch {
 

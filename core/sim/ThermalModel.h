@@ -3,13 +3,13 @@
 #include <memory>
 #include <vector>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/CoolantNetwork.h"
-#include "sim/DriveCycle.h"
-#include "sim/SparsityBuilder.h"
-#include "sim/devices/StateRegistry.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/CoolantNetwork.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/SparsityBuilder.h"
+#include "core/sim/devices/StateRegistry.h"
 
 namespace tmsarch {
 

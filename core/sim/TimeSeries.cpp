@@ -1,4 +1,4 @@
-#include "sim/TimeSeries.h"
+#include "core/sim/TimeSeries.h"
 
 #include <array>
 #include <utility>

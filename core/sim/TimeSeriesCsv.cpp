@@ -1,4 +1,4 @@
-#include "sim/TimeSeriesCsv.h"
+#include "core/sim/TimeSeriesCsv.h"
 
 #include <ostream>
 

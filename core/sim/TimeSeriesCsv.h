@@ -2,7 +2,7 @@
 
 #include <iosfwd>
 
-#include "sim/TimeSeries.h"
+#include "core/sim/TimeSeries.h"
 
 namespace tmsarch {
 

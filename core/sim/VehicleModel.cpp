@@ -1,4 +1,4 @@
-#include "sim/VehicleModel.h"
+#include "core/sim/VehicleModel.h"
 
 namespace tmsarch {
 

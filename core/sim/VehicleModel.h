@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/SimulationParameters.h"
+#include "core/model/SimulationParameters.h"
 
 namespace tmsarch {
 

@@ -1,15 +1,15 @@
-#include "study/ArchitectureExport.h"
+#include "core/study/ArchitectureExport.h"
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
-#include "hydraulics/LineFlows.h"
-#include "model/AtomicFile.h"
-#include "plant/ArchitectureCsv.h"
-#include "plant/ArchitectureDot.h"
-#include "plant/ArchitectureGraphml.h"
+#include "core/hydraulics/LineFlows.h"
+#include "core/model/AtomicFile.h"
+#include "core/plant/ArchitectureCsv.h"
+#include "core/plant/ArchitectureDot.h"
+#include "core/plant/ArchitectureGraphml.h"
 
 namespace tmsarch {
 

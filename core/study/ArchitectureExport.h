@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/ArchitectureFeatures.h"
+#include "core/study/ArchitectureFeatures.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Project.h"
-#include "study/Study.h"
+#include "core/model/Project.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -10,30 +10,19 @@ add_library(tmsarch_study STATIC
   ScenarioResultCodec.h ScenarioResultCodec.cpp
   StudyJournal.h StudyJournal.cpp
   CoverageFigures.h CoverageFigures.cpp
-  CoverageTables.h CoverageTables.cpp
   EnumerationFiles.h EnumerationFiles.cpp
   ResultsFiles.h ResultsFiles.cpp
   DirectoryLock.h DirectoryLock.cpp
   StudyDirectory.h StudyDirectory.cpp
   ScenarioCycles.h ScenarioCycles.cpp
   StudyDirectoryReader.h StudyDirectoryReader.cpp
-  SvgChart.h SvgChart.cpp
-  SankeyChart.h SankeyChart.cpp
   ModeSequences.h ModeSequences.cpp
   ScenarioExplanation.h ScenarioExplanation.cpp
-  ExplanationReport.h ExplanationReport.cpp
-  ReportDocument.h ReportDocument.cpp
-  StudyCharts.h StudyCharts.cpp
-  StudyReport.h StudyReport.cpp
-  HtmlReport.h HtmlReport.cpp
-  ArchitectureDrawing.h ArchitectureDrawing.cpp
   ArchitectureExport.h ArchitectureExport.cpp
   ArchitectureFeatures.h ArchitectureFeatures.cpp
   Confusion.h Confusion.cpp
   DecisionTree.h DecisionTree.cpp
   FrontExplanation.h FrontExplanation.cpp
-  FrontExplanationReport.h FrontExplanationReport.cpp
-  RobustFrontReport.h RobustFrontReport.cpp
 )
 target_link_libraries(tmsarch_study PUBLIC tmsarch_model Threads::Threads PRIVATE tmsarch_warnings)
 # The study ties every earlier stage together.

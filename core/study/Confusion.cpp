@@ -1,4 +1,4 @@
-#include "study/Confusion.h"
+#include "core/study/Confusion.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/CoverageFigures.h"
+#include "core/study/CoverageFigures.h"
 
 #include <nlohmann/json.hpp>
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "enumerate/Coverage.h"
-#include "study/Study.h"
+#include "core/enumerate/Coverage.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/DecisionTree.h"
+#include "core/study/DecisionTree.h"
 
 #include <algorithm>
 #include <cmath>

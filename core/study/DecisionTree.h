@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "study/Confusion.h"
+#include "core/study/Confusion.h"
 
 namespace tmsarch {
 

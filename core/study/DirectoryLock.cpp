@@ -1,4 +1,4 @@
-#include "study/DirectoryLock.h"
+#include "core/study/DirectoryLock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -9,8 +9,8 @@
 #include <ctime>
 #include <filesystem>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

@@ -1,12 +1,12 @@
-#include "study/EnumerationFiles.h"
+#include "core/study/EnumerationFiles.h"
 
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
-#include "enumerate/Coverage.h"
-#include "model/AtomicFile.h"
-#include "study/CoverageFigures.h"
+#include "core/enumerate/Coverage.h"
+#include "core/model/AtomicFile.h"
+#include "core/study/CoverageFigures.h"
 
 namespace tmsarch {
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "enumerate/Enumerator.h"
-#include "model/StudySettings.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/StudySettings.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/FrontExplanation.h"
+#include "core/study/FrontExplanation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "enumerate/SplitMix.h"
-#include "model/Diagnostic.h"
+#include "core/enumerate/SplitMix.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 

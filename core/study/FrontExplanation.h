@@ -6,10 +6,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "model/Project.h"
-#include "study/ArchitectureFeatures.h"
-#include "study/DecisionTree.h"
-#include "study/Study.h"
+#include "core/model/Project.h"
+#include "core/study/ArchitectureFeatures.h"
+#include "core/study/DecisionTree.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

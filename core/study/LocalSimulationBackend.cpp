@@ -1,7 +1,7 @@
 #include <mutex>
 
-#include "study/ParallelFor.h"
-#include "study/SimulationBackend.h"
+#include "core/study/ParallelFor.h"
+#include "core/study/SimulationBackend.h"
 
 namespace tmsarch {
 

@@ -1,10 +1,10 @@
-#include "study/ModeSequences.h"
+#include "core/study/ModeSequences.h"
 
 #include <algorithm>
 #include <map>
 #include <tuple>
 
-#include "study/TextJoin.h"
+#include "core/study/TextJoin.h"
 
 namespace tmsarch {
 

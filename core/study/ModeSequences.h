@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "study/Study.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/Objective.h"
+#include "core/study/Objective.h"
 
 #include <algorithm>
 

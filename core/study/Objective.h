@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Project.h"
-#include "sim/ScenarioResult.h"
+#include "core/model/Project.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/ParallelFor.h"
+#include "core/study/ParallelFor.h"
 
 #include <algorithm>
 #include <atomic>

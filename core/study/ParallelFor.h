@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "model/Progress.h"
+#include "core/model/Progress.h"
 
 namespace tmsarch {
 

@@ -1,11 +1,11 @@
-#include "study/ParameterSampling.h"
+#include "core/study/ParameterSampling.h"
 
 #include <algorithm>
 #include <string_view>
 
-#include "enumerate/SplitMix.h"
-#include "model/ComponentKinds.h"
-#include "model/ProjectSchema.h"
+#include "core/enumerate/SplitMix.h"
+#include "core/model/ComponentKinds.h"
+#include "core/model/ProjectSchema.h"
 
 namespace tmsarch {
 namespace {

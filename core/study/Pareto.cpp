@@ -1,4 +1,4 @@
-#include "study/Pareto.h"
+#include "core/study/Pareto.h"
 
 #include <algorithm>
 #include <cmath>

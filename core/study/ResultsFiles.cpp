@@ -1,4 +1,4 @@
-#include "study/ResultsFiles.h"
+#include "core/study/ResultsFiles.h"
 
 #include <cctype>
 #include <charconv>
@@ -11,19 +11,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/ArchitectureFile.h"
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "model/ProjectFile.h"
-#include "model/ProjectSchema.h"
-#include "study/CoverageFigures.h"
-#include "study/ModeSequences.h"
-#include "study/ParallelFor.h"
-#include "study/Pareto.h"
-#include "study/ScenarioExplanation.h"
-#include "study/ScreeningFunnel.h"
-#include "study/StudyMetrics.h"
-#include "study/TextJoin.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
+#include "core/study/CoverageFigures.h"
+#include "core/study/ModeSequences.h"
+#include "core/study/ParallelFor.h"
+#include "core/study/Pareto.h"
+#include "core/study/ScenarioExplanation.h"
+#include "core/study/ScreeningFunnel.h"
+#include "core/study/StudyMetrics.h"
+#include "core/study/TextJoin.h"
 
 namespace tmsarch {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "model/Project.h"
-#include "sim/ScenarioResult.h"
-#include "study/Study.h"
+#include "core/model/Project.h"
+#include "core/sim/ScenarioResult.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/RobustFront.h"
+#include "core/study/RobustFront.h"
 
 #include <algorithm>
 #include <cmath>

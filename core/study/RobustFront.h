@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "study/Pareto.h"
-#include "study/Robustness.h"
+#include "core/study/Pareto.h"
+#include "core/study/Robustness.h"
 
 namespace tmsarch {
 

@@ -1,12 +1,12 @@
-#include "study/ScenarioCycles.h"
+#include "core/study/ScenarioCycles.h"
 
 #include <filesystem>
 #include <map>
 #include <vector>
 
-#include "model/CycleNames.h"
-#include "model/Diagnostic.h"
-#include "sim/StandardCycles.h"
+#include "core/model/CycleNames.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/StandardCycles.h"
 
 namespace tmsarch {
 

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

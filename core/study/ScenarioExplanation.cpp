@@ -1,4 +1,4 @@
-#include "study/ScenarioExplanation.h"
+#include "core/study/ScenarioExplanation.h"
 
 #include <limits>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/ScenarioResult.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

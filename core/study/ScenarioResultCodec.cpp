@@ -1,4 +1,4 @@
-#include "study/ScenarioResultCodec.h"
+#include "core/study/ScenarioResultCodec.h"
 
 #include <cstdint>
 #include <cstring>

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/ScenarioResult.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/ScreeningFunnel.h"
+#include "core/study/ScreeningFunnel.h"
 
 #include <algorithm>
 #include <numeric>

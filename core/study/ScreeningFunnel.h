@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "study/Pareto.h"
-#include "study/Study.h"
+#include "core/study/Pareto.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -4,8 +4,8 @@
 #include <functional>
 #include <vector>
 
-#include "model/Progress.h"
-#include "sim/ScenarioResult.h"
+#include "core/model/Progress.h"
+#include "core/sim/ScenarioResult.h"
 
 namespace tmsarch {
 

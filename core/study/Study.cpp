@@ -1,4 +1,4 @@
-#include "study/Study.h"
+#include "core/study/Study.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,15 +12,15 @@
 #include <set>
 #include <thread>
 
-#include "model/Diagnostic.h"
-#include "study/ParallelFor.h"
-#include "study/ParameterSampling.h"
-#include "study/RobustFront.h"
-#include "study/ScenarioCycles.h"
-#include "study/ScreeningFunnel.h"
-#include "study/SimulationBackend.h"
-#include "study/StudyMetrics.h"
-#include "study/StudyStages.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/ParallelFor.h"
+#include "core/study/ParameterSampling.h"
+#include "core/study/RobustFront.h"
+#include "core/study/ScenarioCycles.h"
+#include "core/study/ScreeningFunnel.h"
+#include "core/study/SimulationBackend.h"
+#include "core/study/StudyMetrics.h"
+#include "core/study/StudyStages.h"
 
 namespace tmsarch {
 namespace {

@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "enumerate/Enumerator.h"
-#include "model/Architecture.h"
-#include "model/Progress.h"
-#include "model/Project.h"
-#include "sim/ScenarioResult.h"
-#include "study/Objective.h"
-#include "study/Robustness.h"
-#include "verify/Verifier.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/Architecture.h"
+#include "core/model/Progress.h"
+#include "core/model/Project.h"
+#include "core/sim/ScenarioResult.h"
+#include "core/study/Objective.h"
+#include "core/study/Robustness.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch {
 

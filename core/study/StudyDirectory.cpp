@@ -1,4 +1,4 @@
-#include "study/StudyDirectory.h"
+#include "core/study/StudyDirectory.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "study/DirectoryLock.h"
+#include "core/study/DirectoryLock.h"
 
 namespace tmsarch {
 

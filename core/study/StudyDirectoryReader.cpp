@@ -1,4 +1,4 @@
-#include "study/StudyDirectoryReader.h"
+#include "core/study/StudyDirectoryReader.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,14 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/ArchitectureFile.h"
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "model/JsonReader.h"
-#include "model/ProjectFile.h"
-#include "model/ProjectSchema.h"
-#include "study/ParallelFor.h"
-#include "study/ResultsFiles.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/JsonReader.h"
+#include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
+#include "core/study/ParallelFor.h"
+#include "core/study/ResultsFiles.h"
 
 namespace tmsarch {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "model/Project.h"
-#include "study/Study.h"
+#include "core/model/Project.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "study/StudyJournal.h"
+#include "core/study/StudyJournal.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <limits>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "study/ScenarioResultCodec.h"
+#include "core/study/ScenarioResultCodec.h"
 
 namespace tmsarch {
 

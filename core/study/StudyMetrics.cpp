@@ -1,8 +1,8 @@
-#include "study/StudyMetrics.h"
+#include "core/study/StudyMetrics.h"
 
 #include <array>
 
-#include "study/Pareto.h"
+#include "core/study/Pareto.h"
 
 namespace tmsarch {
 namespace {

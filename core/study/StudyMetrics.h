@@ -4,8 +4,8 @@
 #include <string_view>
 #include <vector>
 
-#include "model/Project.h"
-#include "study/Study.h"
+#include "core/model/Project.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 

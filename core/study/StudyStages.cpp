@@ -1,9 +1,9 @@
-#include "study/StudyStages.h"
+#include "core/study/StudyStages.h"
 
-#include "hydraulics/FlowCheckedValves.h"
-#include "plant/PlantBuilder.h"
-#include "sim/Simulator.h"
-#include "sim/StandardCycles.h"
+#include "core/hydraulics/FlowCheckedValves.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/sim/Simulator.h"
+#include "core/sim/StandardCycles.h"
 
 namespace tmsarch {
 

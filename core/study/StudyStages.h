@@ -3,15 +3,15 @@
 #include <functional>
 #include <string>
 
-#include "enumerate/Enumerator.h"
-#include "model/Architecture.h"
-#include "model/Progress.h"
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
-#include "sim/DriveCycle.h"
-#include "sim/ScenarioResult.h"
-#include "study/Study.h"
-#include "verify/Verifier.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/Architecture.h"
+#include "core/model/Progress.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/ScenarioResult.h"
+#include "core/study/Study.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch {
 

@@ -1,6 +1,6 @@
-#include "valves/ArchitectureComplexity.h"
+#include "core/valves/ArchitectureComplexity.h"
 
-#include "valves/MultiwayValves.h"
+#include "core/valves/MultiwayValves.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "valves/HittingSet.h"
+#include "core/valves/HittingSet.h"
 
 #include <algorithm>
 #include <bit>

@@ -1,9 +1,9 @@
-#include "valves/MultiwayValves.h"
+#include "core/valves/MultiwayValves.h"
 
 #include <algorithm>
 #include <optional>
 
-#include "valves/ValveProblem.h"
+#include "core/valves/ValveProblem.h"
 
 namespace tmsarch {
 namespace {

@@ -1,9 +1,9 @@
-#include "valves/ValvePlacer.h"
+#include "core/valves/ValvePlacer.h"
 
-#include "model/Diagnostic.h"
-#include "valves/ArchitectureComplexity.h"
-#include "valves/ValveProblem.h"
-#include "valves/ValveSearch.h"
+#include "core/model/Diagnostic.h"
+#include "core/valves/ArchitectureComplexity.h"
+#include "core/valves/ValveProblem.h"
+#include "core/valves/ValveSearch.h"
 
 namespace tmsarch {
 

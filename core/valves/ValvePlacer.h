@@ -1,8 +1,8 @@
 #pragma once
 
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "valves/ValveProblem.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/valves/ValveProblem.h"
 
 namespace tmsarch {
 

@@ -1,10 +1,10 @@
-#include "valves/ValveProblem.h"
+#include "core/valves/ValveProblem.h"
 
 #include <algorithm>
 #include <limits>
 #include <numeric>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

@@ -1,9 +1,9 @@
-#include "valves/ValveSearch.h"
+#include "core/valves/ValveSearch.h"
 
 #include <algorithm>
 #include <bit>
 
-#include "valves/HittingSet.h"
+#include "core/valves/HittingSet.h"
 
 namespace tmsarch {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "model/Project.h"
-#include "valves/ValveProblem.h"
+#include "core/model/Project.h"
+#include "core/valves/ValveProblem.h"
 
 namespace tmsarch {
 

@@ -1,11 +1,11 @@
-#include "verify/HydraulicCheck.h"
+#include "core/verify/HydraulicCheck.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "model/Units.h"
-#include "verify/VerifyText.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/Units.h"
+#include "core/verify/VerifyText.h"
 
 namespace tmsarch {
 namespace {

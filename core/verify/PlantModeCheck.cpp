@@ -1,10 +1,10 @@
-#include "verify/PlantModeCheck.h"
+#include "core/verify/PlantModeCheck.h"
 
 #include <algorithm>
 #include <deque>
 #include <numeric>
 
-#include "verify/VerifyText.h"
+#include "core/verify/VerifyText.h"
 
 namespace tmsarch {
 namespace {

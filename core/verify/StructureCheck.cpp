@@ -1,8 +1,8 @@
-#include "verify/StructureCheck.h"
+#include "core/verify/StructureCheck.h"
 
 #include <algorithm>
 
-#include "verify/VerifyText.h"
+#include "core/verify/VerifyText.h"
 
 namespace tmsarch {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/ModeAnalysis.h"
-#include "model/Project.h"
-#include "verify/Verifier.h"
+#include "core/model/Architecture.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/Project.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch {
 

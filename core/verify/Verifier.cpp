@@ -1,11 +1,11 @@
-#include "verify/Verifier.h"
+#include "core/verify/Verifier.h"
 
-#include "model/Diagnostic.h"
-#include "model/ModeAnalysis.h"
-#include "plant/PlantBuilder.h"
-#include "verify/HydraulicCheck.h"
-#include "verify/PlantModeCheck.h"
-#include "verify/StructureCheck.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/verify/HydraulicCheck.h"
+#include "core/verify/PlantModeCheck.h"
+#include "core/verify/StructureCheck.h"
 
 namespace tmsarch {
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "verify/VerifyText.h"
+#include "core/verify/VerifyText.h"
 
 namespace tmsarch {
 

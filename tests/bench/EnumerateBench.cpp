@@ -4,8 +4,8 @@
 // on all 13 modes are CLI runs (tmsarch-cli enumerate), not benchmarks.
 #include <benchmark/benchmark.h>
 
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "sim/devices/HeatPumpCycle.h"
-#include "sim/devices/R1234yf.h"
+#include "core/sim/devices/HeatPumpCycle.h"
+#include "core/sim/devices/R1234yf.h"
 
 namespace tmsarch {
 namespace {

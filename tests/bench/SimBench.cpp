@@ -2,12 +2,12 @@
 
 #include <chrono>
 
-#include "enumerate/Enumerator.h"
-#include "hydraulics/HydraulicSolver.h"
-#include "model/ProjectFile.h"
-#include "plant/PlantBuilder.h"
-#include "sim/Simulator.h"
-#include "valves/ValvePlacer.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/model/ProjectFile.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/sim/Simulator.h"
+#include "core/valves/ValvePlacer.h"
 
 namespace tmsarch {
 namespace {

@@ -6,17 +6,17 @@
 
 #include <filesystem>
 
-#include "model/AtomicFile.h"
-#include "model/ProjectFile.h"
-#include "study/ArchitectureDrawing.h"
-#include "study/HtmlReport.h"
-#include "study/ResultsFiles.h"
-#include "study/Study.h"
-#include "study/StudyReport.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/ProjectFile.h"
+#include "core/report/ArchitectureDrawing.h"
+#include "core/report/HtmlReport.h"
+#include "core/report/StudyReport.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/Study.h"
 
 #ifdef TMSARCH_BENCH_PDF
-#include "report/GuiApplication.h"
-#include "report/PdfReport.h"
+#include "ui/pdf/GuiApplication.h"
+#include "ui/pdf/PdfReport.h"
 #endif
 
 namespace {

@@ -24,10 +24,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/ProjectFile.h"
-#include "study/ResultsFiles.h"
-#include "study/Study.h"
-#include "study/StudyStages.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/Study.h"
+#include "core/study/StudyStages.h"
 
 namespace tmsarch {
 namespace {

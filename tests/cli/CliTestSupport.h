@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "Commands.h"
+#include "app/cli/Commands.h"
 
 namespace tmsarch::cli::testing {
 

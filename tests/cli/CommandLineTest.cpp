@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
-#include "CommandLine.h"
+#include "app/cli/CommandLine.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

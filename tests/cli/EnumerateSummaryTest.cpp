@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CliTestSupport.h"
-#include "enumerate/Coverage.h"
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Coverage.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli::testing {
 namespace {

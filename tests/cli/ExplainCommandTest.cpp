@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../core/study/PlantedStudy.h"
-#include "CliTestSupport.h"
-#include "model/AtomicFile.h"
-#include "study/ResultsFiles.h"
+#include "core/model/AtomicFile.h"
+#include "core/study/ResultsFiles.h"
+#include "tests/cli/CliTestSupport.h"
+#include "tests/core/study/PlantedStudy.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "CliTestSupport.h"
-#include "model/ArchitectureFile.h"
-#include "model/ProjectFile.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/ProjectFile.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

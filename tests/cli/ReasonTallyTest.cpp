@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
-#include "ReasonTally.h"
+#include "app/cli/ReasonTally.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

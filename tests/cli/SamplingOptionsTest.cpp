@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
-#include "SamplingOptions.h"
-#include "model/ProjectSchema.h"
+#include "app/cli/SamplingOptions.h"
+#include "core/model/ProjectSchema.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

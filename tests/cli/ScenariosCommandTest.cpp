@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "CliTestSupport.h"
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

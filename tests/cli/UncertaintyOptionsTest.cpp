@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
-#include "UncertaintyOptions.h"
-#include "model/ProjectSchema.h"
+#include "app/cli/UncertaintyOptions.h"
+#include "core/model/ProjectSchema.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

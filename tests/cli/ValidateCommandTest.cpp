@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "CliTestSupport.h"
+#include "tests/cli/CliTestSupport.h"
 
 namespace tmsarch::cli {
 namespace {

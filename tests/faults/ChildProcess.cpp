@@ -1,4 +1,4 @@
-#include "ChildProcess.h"
+#include "tests/faults/ChildProcess.h"
 
 #include <fcntl.h>
 #include <sys/resource.h>

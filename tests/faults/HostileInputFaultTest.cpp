@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ChildProcess.h"
+#include "tests/faults/ChildProcess.h"
 
 namespace tmsarch::faults {
 namespace {

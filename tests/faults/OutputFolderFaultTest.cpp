@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "ChildProcess.h"
+#include "tests/faults/ChildProcess.h"
 
 namespace tmsarch::faults {
 namespace {

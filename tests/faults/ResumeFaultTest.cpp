@@ -9,7 +9,7 @@
 #include <fstream>
 #include <thread>
 
-#include "ChildProcess.h"
+#include "tests/faults/ChildProcess.h"
 
 namespace tmsarch::faults {
 namespace {

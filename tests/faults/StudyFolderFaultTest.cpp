@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ChildProcess.h"
+#include "tests/faults/ChildProcess.h"
 
 namespace tmsarch::faults {
 namespace {

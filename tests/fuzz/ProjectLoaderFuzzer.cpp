@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "model/ModeAnalysis.h"
-#include "model/ProjectFile.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/ProjectFile.h"
 
 namespace {
 

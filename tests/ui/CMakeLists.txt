@@ -32,8 +32,8 @@ if(TARGET tmsarch-cli)
   set_tests_properties(test_ui_study_directory PROPERTIES TIMEOUT 300)
 endif()
 
-# The PDF report library's tests (ui/report).
-add_subdirectory(report)
+# The PDF report library's tests (ui/pdf).
+add_subdirectory(pdf)
 
 # Not a test: writes the README screenshots (see ui_screenshots.cpp).
 add_executable(ui_screenshots ui_screenshots.cpp UiTestSupport.h UiTestSupport.cpp)

@@ -1,4 +1,4 @@
-#include "UiTestSupport.h"
+#include "tests/ui/UiTestSupport.h"
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -7,7 +7,7 @@
 #include <QTableWidget>
 #include <QTest>
 
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch::ui::test {
 

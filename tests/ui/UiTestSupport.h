@@ -3,7 +3,7 @@
 #include <QString>
 #include <QTemporaryDir>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 class QGraphicsView;
 class QPointF;

@@ -10,14 +10,14 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "results/ExplanationPanel.h"
-#include "results/ExplorePanel.h"
-#include "results/MetricBrushes.h"
-#include "results/ParallelCoordinatesView.h"
-#include "study/StudyResults.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ExplanationPanel.h"
+#include "ui/results/ExplorePanel.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/results/ParallelCoordinatesView.h"
+#include "ui/study/StudyResults.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -19,13 +19,13 @@
 #include <QXmlStreamReader>
 #include <numeric>
 
-#include "UiTestSupport.h"
-#include "enumerate/Enumerator.h"
-#include "main/MainWindow.h"
-#include "model/ProjectFile.h"
-#include "results/ArchitectureViewPanel.h"
-#include "study/StudyResults.h"
-#include "valves/ValvePlacer.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
+#include "core/valves/ValvePlacer.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/study/StudyResults.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -18,20 +18,20 @@
 #include <QTest>
 #include <algorithm>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "results/ArchitectureComparison.h"
-#include "results/ArchitectureScene.h"
-#include "results/ArchitectureTableModel.h"
-#include "results/ArchitectureTablePanel.h"
-#include "results/ArchitectureViewPanel.h"
-#include "results/ComparisonPanel.h"
-#include "results/ParetoChart.h"
-#include "results/TimeSeriesPanel.h"
-#include "study/Study.h"
-#include "study/StudyResults.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "core/study/Study.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureComparison.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ArchitectureTableModel.h"
+#include "ui/results/ArchitectureTablePanel.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/ComparisonPanel.h"
+#include "ui/results/ParetoChart.h"
+#include "ui/results/TimeSeriesPanel.h"
+#include "ui/study/StudyResults.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

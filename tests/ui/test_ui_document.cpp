@@ -8,13 +8,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "components/ComponentLibraryEdits.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "model/ProjectFile.h"
-#include "modes/ModeEditor.h"
-#include "widgets/DiagnosticList.h"
+#include "core/model/ProjectFile.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/components/ComponentLibraryEdits.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/modes/ModeEditor.h"
+#include "ui/widgets/DiagnosticList.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -14,21 +14,21 @@
 #include <QTest>
 #include <algorithm>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "model/ProjectFile.h"
-#include "results/ArchitectureTableModel.h"
-#include "results/ArchitectureTablePanel.h"
-#include "results/ExplanationPanel.h"
-#include "results/ExplorePanel.h"
-#include "results/MetricBrushes.h"
-#include "results/ParallelCoordinatesView.h"
-#include "results/ParetoChart.h"
-#include "results/ResultsBanner.h"
-#include "study/FrontExplanation.h"
-#include "study/Study.h"
-#include "study/StudyResults.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/FrontExplanation.h"
+#include "core/study/Study.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureTableModel.h"
+#include "ui/results/ArchitectureTablePanel.h"
+#include "ui/results/ExplanationPanel.h"
+#include "ui/results/ExplorePanel.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/results/ParallelCoordinatesView.h"
+#include "ui/results/ParetoChart.h"
+#include "ui/results/ResultsBanner.h"
+#include "ui/study/StudyResults.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

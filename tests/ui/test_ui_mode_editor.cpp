@@ -13,17 +13,17 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "components/ComponentLibraryEditor.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "main/RecentFiles.h"
-#include "model/ProjectFile.h"
-#include "modes/ConstraintGraphScene.h"
-#include "modes/ModeConditionsForm.h"
-#include "modes/ModeEditor.h"
-#include "widgets/DiagnosticList.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "core/model/ProjectFile.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/components/ComponentLibraryEditor.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/main/RecentFiles.h"
+#include "ui/modes/ConstraintGraphScene.h"
+#include "ui/modes/ModeConditionsForm.h"
+#include "ui/modes/ModeEditor.h"
+#include "ui/widgets/DiagnosticList.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -17,16 +17,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "UiTestSupport.h"
-#include "main/MainWindow.h"
-#include "model/ArchitectureFile.h"
-#include "results/ArchitectureFileExport.h"
-#include "results/ArchitectureScene.h"
-#include "results/ArchitectureViewPanel.h"
-#include "study/ResultsFiles.h"
-#include "study/Study.h"
-#include "study/StudyResults.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/Study.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureFileExport.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/study/StudyResults.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

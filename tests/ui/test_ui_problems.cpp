@@ -7,15 +7,15 @@
 #include <QTableWidget>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "model/ProjectFile.h"
-#include "modes/ModeEditor.h"
-#include "scenarios/ScenarioEditor.h"
-#include "scenarios/ScenarioTable.h"
-#include "widgets/ProblemsPanel.h"
-#include "widgets/UserWords.h"
+#include "core/model/ProjectFile.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/modes/ModeEditor.h"
+#include "ui/scenarios/ScenarioEditor.h"
+#include "ui/scenarios/ScenarioTable.h"
+#include "ui/widgets/ProblemsPanel.h"
+#include "ui/widgets/UserWords.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

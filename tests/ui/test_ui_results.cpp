@@ -14,17 +14,17 @@
 #include <QTest>
 #include <QWheelEvent>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "model/ProjectFile.h"
-#include "results/DiscoveryPanel.h"
-#include "results/ParetoChart.h"
-#include "results/ResultsBanner.h"
-#include "scenarios/ScenarioEditor.h"
-#include "scenarios/ScenarioTable.h"
-#include "study/StudyResults.h"
-#include "study/StudyRunner.h"
+#include "core/model/ProjectFile.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/DiscoveryPanel.h"
+#include "ui/results/ParetoChart.h"
+#include "ui/results/ResultsBanner.h"
+#include "ui/scenarios/ScenarioEditor.h"
+#include "ui/scenarios/ScenarioTable.h"
+#include "ui/study/StudyResults.h"
+#include "ui/study/StudyRunner.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -7,12 +7,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "scenarios/DriveCyclePreview.h"
-#include "scenarios/ScenarioEditor.h"
-#include "scenarios/ScenarioTable.h"
-#include "widgets/DiagnosticList.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/scenarios/DriveCyclePreview.h"
+#include "ui/scenarios/ScenarioEditor.h"
+#include "ui/scenarios/ScenarioTable.h"
+#include "ui/widgets/DiagnosticList.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -19,18 +19,18 @@
 #include <QTimer>
 #include <algorithm>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "results/ArchitectureScene.h"
-#include "results/ArchitectureTableModel.h"
-#include "results/ArchitectureTablePanel.h"
-#include "results/ArchitectureViewPanel.h"
-#include "results/ParetoChart.h"
-#include "results/TimeSeriesPanel.h"
-#include "study/StudyProgressPanel.h"
-#include "study/StudyResults.h"
-#include "study/StudyRunner.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ArchitectureTableModel.h"
+#include "ui/results/ArchitectureTablePanel.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/ParetoChart.h"
+#include "ui/results/TimeSeriesPanel.h"
+#include "ui/study/StudyProgressPanel.h"
+#include "ui/study/StudyResults.h"
+#include "ui/study/StudyRunner.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

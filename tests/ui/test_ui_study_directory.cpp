@@ -21,18 +21,18 @@
 #include <QTimer>
 #include <algorithm>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "model/ArchitectureFile.h"
-#include "model/ProjectFile.h"
-#include "results/ArchitectureScene.h"
-#include "results/ArchitectureTablePanel.h"
-#include "results/ArchitectureViewPanel.h"
-#include "results/ParetoChart.h"
-#include "results/ResultsBanner.h"
-#include "results/TimeSeriesPanel.h"
-#include "study/StudyResults.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/ProjectFile.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ArchitectureTablePanel.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/ParetoChart.h"
+#include "ui/results/ResultsBanner.h"
+#include "ui/results/TimeSeriesPanel.h"
+#include "ui/study/StudyResults.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -9,15 +9,15 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "UiTestSupport.h"
-#include "document/ProjectDocument.h"
-#include "main/MainWindow.h"
-#include "modes/ModeEditor.h"
-#include "results/ArchitectureViewPanel.h"
-#include "results/TimeSeriesPanel.h"
-#include "scenarios/ScenarioEditor.h"
-#include "study/StudyResults.h"
-#include "study/StudyRunner.h"
+#include "tests/ui/UiTestSupport.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/main/MainWindow.h"
+#include "ui/modes/ModeEditor.h"
+#include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/TimeSeriesPanel.h"
+#include "ui/scenarios/ScenarioEditor.h"
+#include "ui/study/StudyResults.h"
+#include "ui/study/StudyRunner.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;

@@ -1,4 +1,4 @@
-#include "components/ComponentLibraryEditor.h"
+#include "ui/components/ComponentLibraryEditor.h"
 
 #include <QAction>
 #include <QApplication>
@@ -19,11 +19,11 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
-#include "components/ComponentLibraryEdits.h"
-#include "document/ProjectDocument.h"
-#include "model/ComponentKinds.h"
-#include "widgets/DiagnosticList.h"
-#include "widgets/InputNote.h"
+#include "core/model/ComponentKinds.h"
+#include "ui/components/ComponentLibraryEdits.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/widgets/DiagnosticList.h"
+#include "ui/widgets/InputNote.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "components/ComponentLibraryEdits.h"
+#include "ui/components/ComponentLibraryEdits.h"
 
 #include <algorithm>
 

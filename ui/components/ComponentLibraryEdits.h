@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 namespace tmsarch::ui {
 

@@ -1,11 +1,11 @@
-#include "document/ProjectDocument.h"
+#include "ui/document/ProjectDocument.h"
 
 #include <QDir>
 #include <QFileInfo>
 
-#include "document/ProjectEditCommand.h"
-#include "model/CycleNames.h"
-#include "model/ProjectFile.h"
+#include "core/model/CycleNames.h"
+#include "core/model/ProjectFile.h"
+#include "ui/document/ProjectEditCommand.h"
 
 namespace tmsarch::ui {
 

@@ -1,6 +1,6 @@
-#include "document/ProjectEditCommand.h"
+#include "ui/document/ProjectEditCommand.h"
 
-#include "document/ProjectDocument.h"
+#include "ui/document/ProjectDocument.h"
 
 namespace tmsarch::ui {
 

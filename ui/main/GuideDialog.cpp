@@ -1,4 +1,4 @@
-#include "main/GuideDialog.h"
+#include "ui/main/GuideDialog.h"
 
 #include <QCoreApplication>
 #include <QDialogButtonBox>

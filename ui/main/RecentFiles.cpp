@@ -1,4 +1,4 @@
-#include "main/RecentFiles.h"
+#include "ui/main/RecentFiles.h"
 
 #include <QFileInfo>
 #include <QMenu>

@@ -1,16 +1,16 @@
-#include "main/ReportExport.h"
+#include "ui/main/ReportExport.h"
 
 #include <QDateTime>
 #include <exception>
 
-#include "model/Diagnostic.h"
-#include "study/StudyResults.h"
+#include "core/model/Diagnostic.h"
+#include "ui/study/StudyResults.h"
 
-#include "model/AtomicFile.h"
-#include "plant/ArchitectureDot.h"
-#include "report/PdfReport.h"
-#include "study/HtmlReport.h"
-#include "study/StudyReport.h"
+#include "core/model/AtomicFile.h"
+#include "core/plant/ArchitectureDot.h"
+#include "core/report/HtmlReport.h"
+#include "core/report/StudyReport.h"
+#include "ui/pdf/PdfReport.h"
 
 namespace tmsarch::ui {
 

@@ -1,11 +1,11 @@
-#include "modes/ComponentNodeItem.h"
+#include "ui/modes/ComponentNodeItem.h"
 
 #include <QBrush>
 #include <QFont>
 #include <QPen>
 
-#include "model/ComponentKinds.h"
-#include "modes/KindColours.h"
+#include "core/model/ComponentKinds.h"
+#include "ui/modes/KindColours.h"
 
 namespace tmsarch::ui {
 

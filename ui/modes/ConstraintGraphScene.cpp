@@ -1,4 +1,4 @@
-#include "modes/ConstraintGraphScene.h"
+#include "ui/modes/ConstraintGraphScene.h"
 
 #include <QGraphicsLineItem>
 #include <QGraphicsSceneMouseEvent>
@@ -7,10 +7,10 @@
 #include <QtMath>
 #include <algorithm>
 
-#include "model/ModeAnalysis.h"
-#include "modes/ComponentNodeItem.h"
-#include "modes/HeatTransferItem.h"
-#include "modes/KindColours.h"
+#include "core/model/ModeAnalysis.h"
+#include "ui/modes/ComponentNodeItem.h"
+#include "ui/modes/HeatTransferItem.h"
+#include "ui/modes/KindColours.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -4,7 +4,7 @@
 #include <QPointF>
 #include <vector>
 
-#include "model/Project.h"
+#include "core/model/Project.h"
 
 class QGraphicsLineItem;
 

@@ -1,4 +1,4 @@
-#include "modes/HeatTransferItem.h"
+#include "ui/modes/HeatTransferItem.h"
 
 #include <QPainter>
 #include <QPainterPathStroker>

@@ -1,4 +1,4 @@
-#include "modes/KindColours.h"
+#include "ui/modes/KindColours.h"
 
 #include <array>
 

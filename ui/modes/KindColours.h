@@ -2,7 +2,7 @@
 
 #include <QColor>
 
-#include "model/Component.h"
+#include "core/model/Component.h"
 
 namespace tmsarch::ui {
 

@@ -1,12 +1,12 @@
-#include "modes/ModeConditionsForm.h"
+#include "ui/modes/ModeConditionsForm.h"
 
 #include <QComboBox>
 #include <QFormLayout>
 #include <QLineEdit>
 #include <QSpinBox>
 
-#include "widgets/BandEdit.h"
-#include "widgets/ModelLabels.h"
+#include "ui/widgets/BandEdit.h"
+#include "ui/widgets/ModelLabels.h"
 
 namespace tmsarch::ui {
 namespace {

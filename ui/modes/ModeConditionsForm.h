@@ -2,7 +2,7 @@
 
 #include <QWidget>
 
-#include "model/Mode.h"
+#include "core/model/Mode.h"
 
 class QComboBox;
 class QLineEdit;

@@ -1,4 +1,4 @@
-#include "modes/ModeEditor.h"
+#include "ui/modes/ModeEditor.h"
 
 #include <QAction>
 #include <QApplication>
@@ -11,14 +11,14 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "document/ProjectDocument.h"
-#include "model/ModeAnalysis.h"
-#include "modes/ConstraintGraphScene.h"
-#include "modes/ModeConditionsForm.h"
-#include "widgets/DiagnosticList.h"
-#include "widgets/ModelLabels.h"
-#include "widgets/UserWords.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "core/model/ModeAnalysis.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/modes/ConstraintGraphScene.h"
+#include "ui/modes/ModeConditionsForm.h"
+#include "ui/widgets/DiagnosticList.h"
+#include "ui/widgets/ModelLabels.h"
+#include "ui/widgets/UserWords.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 namespace tmsarch::ui {
 namespace {

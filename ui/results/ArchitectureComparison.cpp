@@ -1,11 +1,11 @@
-#include "results/ArchitectureComparison.h"
+#include "ui/results/ArchitectureComparison.h"
 
 #include <QCoreApplication>
 #include <QStringList>
 #include <cmath>
 
-#include "study/ScenarioExplanation.h"
-#include "study/StudyMetrics.h"
+#include "core/study/ScenarioExplanation.h"
+#include "core/study/StudyMetrics.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "results/ArchitectureFileExport.h"
+#include "ui/results/ArchitectureFileExport.h"
 
 #include <QApplication>
 #include <QClipboard>
@@ -8,9 +8,9 @@
 #include <QObject>
 #include <exception>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "study/ArchitectureExport.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/ArchitectureExport.h"
 
 namespace tmsarch::ui {
 

@@ -4,8 +4,8 @@
 #include <QStringList>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
 
 namespace tmsarch::ui {
 

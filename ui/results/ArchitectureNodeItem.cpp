@@ -1,4 +1,4 @@
-#include "results/ArchitectureNodeItem.h"
+#include "ui/results/ArchitectureNodeItem.h"
 
 #include <QCursor>
 #include <utility>

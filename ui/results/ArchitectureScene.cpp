@@ -1,4 +1,4 @@
-#include "results/ArchitectureScene.h"
+#include "ui/results/ArchitectureScene.h"
 
 #include <QFont>
 #include <QGraphicsEllipseItem>
@@ -10,9 +10,9 @@
 #include <QPen>
 #include <cmath>
 
-#include "modes/KindColours.h"
-#include "plant/ArchitectureLayout.h"
-#include "results/ArchitectureNodeItem.h"
+#include "core/plant/ArchitectureLayout.h"
+#include "ui/modes/KindColours.h"
+#include "ui/results/ArchitectureNodeItem.h"
 
 namespace tmsarch::ui {
 namespace {

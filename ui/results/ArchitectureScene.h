@@ -6,9 +6,9 @@
 #include <QString>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "plant/ArchitectureLayout.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/plant/ArchitectureLayout.h"
 
 class QGraphicsItem;
 class QGraphicsPathItem;

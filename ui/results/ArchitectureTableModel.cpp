@@ -1,11 +1,11 @@
-#include "results/ArchitectureTableModel.h"
+#include "ui/results/ArchitectureTableModel.h"
 
 #include <QBrush>
 #include <QColor>
 #include <limits>
 
-#include "results/MetricBrushes.h"
-#include "study/StudyResults.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -4,7 +4,7 @@
 #include <QSortFilterProxyModel>
 #include <vector>
 
-#include "study/StudyMetrics.h"
+#include "core/study/StudyMetrics.h"
 
 namespace tmsarch::ui {
 

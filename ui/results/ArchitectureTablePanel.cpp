@@ -1,4 +1,4 @@
-#include "results/ArchitectureTablePanel.h"
+#include "ui/results/ArchitectureTablePanel.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>
@@ -8,8 +8,8 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
-#include "results/ArchitectureTableModel.h"
-#include "study/StudyResults.h"
+#include "ui/results/ArchitectureTableModel.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 

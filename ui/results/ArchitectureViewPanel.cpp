@@ -1,4 +1,4 @@
-#include "results/ArchitectureViewPanel.h"
+#include "ui/results/ArchitectureViewPanel.h"
 
 #include <QAbstractItemView>
 #include <QApplication>
@@ -16,11 +16,11 @@
 #include <algorithm>
 #include <iterator>
 
-#include "results/ArchitectureScene.h"
-#include "results/ModeChoice.h"
-#include "results/ModeDrawing.h"
-#include "study/StudyResults.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ModeChoice.h"
+#include "ui/results/ModeDrawing.h"
+#include "ui/study/StudyResults.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 namespace tmsarch::ui {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "results/ModeDrawing.h"
+#include "ui/results/ModeDrawing.h"
 
 class QCheckBox;
 class QComboBox;

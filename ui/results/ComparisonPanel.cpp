@@ -1,4 +1,4 @@
-#include "results/ComparisonPanel.h"
+#include "ui/results/ComparisonPanel.h"
 
 #include <QAbstractItemView>
 #include <QApplication>
@@ -15,10 +15,10 @@
 #include <QVBoxLayout>
 #include <iterator>
 
-#include "results/ArchitectureScene.h"
-#include "results/ModeChoice.h"
-#include "study/StudyResults.h"
-#include "widgets/ZoomableGraphicsView.h"
+#include "ui/results/ArchitectureScene.h"
+#include "ui/results/ModeChoice.h"
+#include "ui/study/StudyResults.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 namespace tmsarch::ui {
 namespace {

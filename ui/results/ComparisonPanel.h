@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "results/ArchitectureComparison.h"
-#include "results/ModeDrawing.h"
+#include "ui/results/ArchitectureComparison.h"
+#include "ui/results/ModeDrawing.h"
 
 class QCheckBox;
 class QComboBox;

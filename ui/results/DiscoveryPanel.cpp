@@ -1,12 +1,12 @@
-#include "results/DiscoveryPanel.h"
+#include "ui/results/DiscoveryPanel.h"
 
 #include <qcustomplot.h>
 #include <QLabel>
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "study/CoverageFigures.h"
-#include "study/StudyResults.h"
+#include "core/study/CoverageFigures.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 

@@ -1,4 +1,4 @@
-#include "results/ExplanationPanel.h"
+#include "ui/results/ExplanationPanel.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -7,11 +7,11 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "model/Diagnostic.h"
-#include "results/MetricBrushes.h"
-#include "study/FrontExplanation.h"
-#include "study/FrontExplanationReport.h"
-#include "study/StudyResults.h"
+#include "core/model/Diagnostic.h"
+#include "core/report/FrontExplanationReport.h"
+#include "core/study/FrontExplanation.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "results/ExplorePanel.h"
+#include "ui/results/ExplorePanel.h"
 
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -6,10 +6,10 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "results/MetricBrushes.h"
-#include "results/ParallelCoordinatesView.h"
-#include "results/SelectionExport.h"
-#include "study/StudyResults.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/results/ParallelCoordinatesView.h"
+#include "ui/results/SelectionExport.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 

@@ -1,10 +1,10 @@
-#include "results/MetricBrushes.h"
+#include "ui/results/MetricBrushes.h"
 
 #include <QStringList>
 #include <algorithm>
 
-#include "results/MetricText.h"
-#include "study/StudyResults.h"
+#include "ui/results/MetricText.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "model/MetricBrush.h"
-#include "study/StudyMetrics.h"
+#include "core/model/MetricBrush.h"
+#include "core/study/StudyMetrics.h"
 
 namespace tmsarch::ui {
 

@@ -1,4 +1,4 @@
-#include "results/MetricText.h"
+#include "ui/results/MetricText.h"
 
 #include <QRegularExpression>
 #include <cmath>

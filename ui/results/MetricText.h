@@ -2,7 +2,7 @@
 
 #include <QString>
 
-#include "study/StudyMetrics.h"
+#include "core/study/StudyMetrics.h"
 
 namespace tmsarch::ui {
 

@@ -1,12 +1,12 @@
-#include "results/ModeChoice.h"
+#include "ui/results/ModeChoice.h"
 
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QObject>
 #include <algorithm>
 
-#include "model/Project.h"
-#include "widgets/ModelLabels.h"
+#include "core/model/Project.h"
+#include "ui/widgets/ModelLabels.h"
 
 namespace tmsarch::ui {
 

@@ -1,9 +1,9 @@
-#include "results/ModeDrawing.h"
+#include "ui/results/ModeDrawing.h"
 
 #include <QObject>
 #include <exception>
 
-#include "hydraulics/LineFlows.h"
+#include "core/hydraulics/LineFlows.h"
 
 namespace tmsarch::ui {
 

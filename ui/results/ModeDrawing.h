@@ -3,9 +3,9 @@
 #include <QString>
 #include <vector>
 
-#include "model/Architecture.h"
-#include "model/Project.h"
-#include "plant/ArchitectureLayout.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
+#include "core/plant/ArchitectureLayout.h"
 
 namespace tmsarch::ui {
 

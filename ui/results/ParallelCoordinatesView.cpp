@@ -1,4 +1,4 @@
-#include "results/ParallelCoordinatesView.h"
+#include "ui/results/ParallelCoordinatesView.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "results/MetricBrushes.h"
-#include "results/MetricText.h"
-#include "study/StudyResults.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/results/MetricText.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

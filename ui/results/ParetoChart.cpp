@@ -1,4 +1,4 @@
-#include "results/ParetoChart.h"
+#include "ui/results/ParetoChart.h"
 
 #include <qcustomplot.h>
 #include <QComboBox>
@@ -9,7 +9,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "study/StudyResults.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "study/StudyMetrics.h"
+#include "core/study/StudyMetrics.h"
 
 class QComboBox;
 class QCustomPlot;

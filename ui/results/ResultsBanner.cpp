@@ -1,4 +1,4 @@
-#include "results/ResultsBanner.h"
+#include "ui/results/ResultsBanner.h"
 
 #include <QHBoxLayout>
 #include <QLabel>

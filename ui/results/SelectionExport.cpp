@@ -1,9 +1,9 @@
-#include "results/SelectionExport.h"
+#include "ui/results/SelectionExport.h"
 
 #include <QSaveFile>
 #include <QStringList>
 
-#include "study/StudyResults.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "results/TimeSeriesPanel.h"
+#include "ui/results/TimeSeriesPanel.h"
 
 #include <qcustomplot.h>
 #include <QComboBox>
@@ -7,8 +7,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "modes/KindColours.h"
-#include "study/StudyResults.h"
+#include "ui/modes/KindColours.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 namespace {

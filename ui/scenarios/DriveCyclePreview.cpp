@@ -1,10 +1,10 @@
-#include "scenarios/DriveCyclePreview.h"
+#include "ui/scenarios/DriveCyclePreview.h"
 
 #include <qcustomplot.h>
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "sim/DriveCycle.h"
+#include "core/sim/DriveCycle.h"
 
 namespace tmsarch::ui {
 

@@ -1,4 +1,4 @@
-#include "scenarios/ScenarioEditor.h"
+#include "ui/scenarios/ScenarioEditor.h"
 
 #include <algorithm>
 
@@ -13,15 +13,15 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
-#include "document/ProjectDocument.h"
-#include "model/CycleNames.h"
-#include "model/Diagnostic.h"
-#include "scenarios/DriveCyclePreview.h"
-#include "scenarios/ScenarioTable.h"
-#include "sim/DriveCycle.h"
-#include "sim/StandardCycles.h"
-#include "widgets/DiagnosticList.h"
-#include "widgets/InputNote.h"
+#include "core/model/CycleNames.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/DriveCycle.h"
+#include "core/sim/StandardCycles.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/scenarios/DriveCyclePreview.h"
+#include "ui/scenarios/ScenarioTable.h"
+#include "ui/widgets/DiagnosticList.h"
+#include "ui/widgets/InputNote.h"
 
 namespace tmsarch::ui {
 namespace {

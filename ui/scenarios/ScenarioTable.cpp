@@ -1,4 +1,4 @@
-#include "scenarios/ScenarioTable.h"
+#include "ui/scenarios/ScenarioTable.h"
 
 #include <QHeaderView>
 #include <QTimer>
@@ -7,8 +7,8 @@
 #include <QApplication>
 #include <QStyle>
 
-#include "document/ProjectDocument.h"
-#include "widgets/UserWords.h"
+#include "ui/document/ProjectDocument.h"
+#include "ui/widgets/UserWords.h"
 
 namespace tmsarch::ui {
 namespace {

@@ -3,7 +3,7 @@
 #include <QTableWidget>
 #include <vector>
 
-#include "model/Scenario.h"
+#include "core/model/Scenario.h"
 
 namespace tmsarch::ui {
 

@@ -1,4 +1,4 @@
-#include "study/StudyProgressPanel.h"
+#include "ui/study/StudyProgressPanel.h"
 
 #include <QGridLayout>
 #include <QLabel>

@@ -1,4 +1,4 @@
-#include "study/StudyResults.h"
+#include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
 

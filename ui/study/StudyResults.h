@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
-#include "model/Project.h"
-#include "study/Study.h"
-#include "study/StudyMetrics.h"
+#include "core/model/Project.h"
+#include "core/study/Study.h"
+#include "core/study/StudyMetrics.h"
 
 namespace tmsarch::ui {
 

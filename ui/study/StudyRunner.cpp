@@ -1,9 +1,9 @@
-#include "study/StudyRunner.h"
+#include "ui/study/StudyRunner.h"
 
 #include <QMetaObject>
 #include <exception>
 
-#include "model/Diagnostic.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch::ui {
 

@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
-#include "model/Progress.h"
-#include "study/Study.h"
+#include "core/model/Progress.h"
+#include "core/study/Study.h"
 
 namespace tmsarch::ui {
 

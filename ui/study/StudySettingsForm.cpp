@@ -1,11 +1,11 @@
-#include "study/StudySettingsForm.h"
+#include "ui/study/StudySettingsForm.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QSpinBox>
 
-#include "document/ProjectDocument.h"
+#include "ui/document/ProjectDocument.h"
 
 namespace tmsarch::ui {
 

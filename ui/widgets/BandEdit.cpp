@@ -1,4 +1,4 @@
-#include "widgets/BandEdit.h"
+#include "ui/widgets/BandEdit.h"
 
 #include <QDoubleValidator>
 #include <QHBoxLayout>

@@ -1,10 +1,10 @@
-#include "widgets/DiagnosticList.h"
+#include "ui/widgets/DiagnosticList.h"
 
 #include <QApplication>
 #include <QFileInfo>
 #include <QStyle>
 
-#include "widgets/UserWords.h"
+#include "ui/widgets/UserWords.h"
 
 namespace tmsarch::ui {
 

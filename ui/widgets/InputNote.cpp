@@ -1,4 +1,4 @@
-#include "widgets/InputNote.h"
+#include "ui/widgets/InputNote.h"
 
 #include <QTimer>
 

@@ -1,4 +1,4 @@
-#include "widgets/ModelLabels.h"
+#include "ui/widgets/ModelLabels.h"
 
 namespace tmsarch::ui {
 

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/Mode.h"
+#include "core/model/Mode.h"
 
 namespace tmsarch::ui {
 

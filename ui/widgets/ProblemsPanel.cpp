@@ -1,4 +1,4 @@
-#include "widgets/ProblemsPanel.h"
+#include "ui/widgets/ProblemsPanel.h"
 
 #include <QApplication>
 #include <QStyle>

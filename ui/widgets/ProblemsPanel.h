@@ -3,9 +3,9 @@
 #include <QListWidget>
 #include <vector>
 
-#include "model/Diagnostic.h"
-#include "model/Project.h"
-#include "widgets/UserWords.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Project.h"
+#include "ui/widgets/UserWords.h"
 
 namespace tmsarch::ui {
 

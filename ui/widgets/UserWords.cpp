@@ -1,4 +1,4 @@
-#include "widgets/UserWords.h"
+#include "ui/widgets/UserWords.h"
 
 #include <QCoreApplication>
 #include <QRegularExpression>

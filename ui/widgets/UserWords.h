@@ -3,8 +3,8 @@
 #include <QString>
 #include <string>
 
-#include "model/Diagnostic.h"
-#include "model/Project.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/Project.h"
 
 namespace tmsarch::ui {
 

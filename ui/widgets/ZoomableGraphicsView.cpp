@@ -1,4 +1,4 @@
-#include "widgets/ZoomableGraphicsView.h"
+#include "ui/widgets/ZoomableGraphicsView.h"
 
 #include <QGraphicsItem>
 #include <QKeyEvent>

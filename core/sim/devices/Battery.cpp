@@ -1,9 +1,9 @@
-#include "sim/devices/Battery.h"
+#include "core/sim/devices/Battery.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/devices/Effectiveness.h"
+#include "core/sim/devices/Effectiveness.h"
 
 namespace tmsarch {
 namespace {

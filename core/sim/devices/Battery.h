@@ -1,8 +1,8 @@
 #pragma once
 
-#include "model/Component.h"
-#include "model/SimulationParameters.h"
-#include "sim/devices/StateRegistry.h"
+#include "core/model/Component.h"
+#include "core/model/SimulationParameters.h"
+#include "core/sim/devices/StateRegistry.h"
 
 namespace tmsarch {
 

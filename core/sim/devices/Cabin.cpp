@@ -1,8 +1,8 @@
-#include "sim/devices/Cabin.h"
+#include "core/sim/devices/Cabin.h"
 
 #include <algorithm>
 
-#include "sim/devices/Effectiveness.h"
+#include "core/sim/devices/Effectiveness.h"
 
 namespace tmsarch {
 Cabin::Parameters Cabin::Parameters::of(const Component& c, double airDensity) {

@@ -1,4 +1,4 @@
-#include "sim/devices/Drivetrain.h"
+#include "core/sim/devices/Drivetrain.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "sim/devices/HeatPump.h"
+#include "core/sim/devices/HeatPump.h"
 
 #include <algorithm>
 #include <cmath>

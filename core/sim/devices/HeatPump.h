@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include "model/SimulationParameters.h"
-#include "sim/devices/HeatPumpCycle.h"
-#include "sim/devices/StateRegistry.h"
+#include "core/model/SimulationParameters.h"
+#include "core/sim/devices/HeatPumpCycle.h"
+#include "core/sim/devices/StateRegistry.h"
 
 namespace tmsarch {
 

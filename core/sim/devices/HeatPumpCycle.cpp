@@ -1,11 +1,11 @@
-#include "sim/devices/HeatPumpCycle.h"
+#include "core/sim/devices/HeatPumpCycle.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "sim/devices/R1234yf.h"
+#include "core/sim/devices/R1234yf.h"
 
 // Modelling choices (docs/method.md#heat-pump):
 // - The refrigerant leaves the evaporator as saturated vapour at T_e and the

@@ -1,4 +1,4 @@
-#include "sim/devices/HeatSource.h"
+#include "core/sim/devices/HeatSource.h"
 
 namespace tmsarch {
 

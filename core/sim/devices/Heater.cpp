@@ -1,4 +1,4 @@
-#include "sim/devices/Heater.h"
+#include "core/sim/devices/Heater.h"
 
 namespace tmsarch {
 

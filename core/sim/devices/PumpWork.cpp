@@ -1,4 +1,4 @@
-#include "sim/devices/PumpWork.h"
+#include "core/sim/devices/PumpWork.h"
 
 namespace tmsarch {
 

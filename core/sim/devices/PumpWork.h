@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "sim/devices/StateRegistry.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/sim/devices/StateRegistry.h"
 
 namespace tmsarch {
 

@@ -1,4 +1,4 @@
-#include "sim/devices/R1234yf.h"
+#include "core/sim/devices/R1234yf.h"
 
 #include <algorithm>
 #include <array>

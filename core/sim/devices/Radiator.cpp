@@ -1,9 +1,9 @@
-#include "sim/devices/Radiator.h"
+#include "core/sim/devices/Radiator.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/devices/Effectiveness.h"
+#include "core/sim/devices/Effectiveness.h"
 
 namespace tmsarch {
 Radiator::Parameters Radiator::Parameters::of(const Component& c) {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "model/Component.h"
-#include "sim/devices/StateRegistry.h"
+#include "core/model/Component.h"
+#include "core/sim/devices/StateRegistry.h"
 
 namespace tmsarch {
 

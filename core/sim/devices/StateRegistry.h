@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "sim/devices/ThermalDevice.h"
+#include "core/sim/devices/ThermalDevice.h"
 
 namespace tmsarch {
 

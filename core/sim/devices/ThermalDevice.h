@@ -3,12 +3,12 @@
 #include <string>
 #include <vector>
 
-#include "model/Mode.h"
-#include "model/Project.h"
-#include "sim/BoundaryChannel.h"
-#include "sim/CoolantNetwork.h"
-#include "sim/SparsityBuilder.h"
-#include "sim/VehicleModel.h"
+#include "core/model/Mode.h"
+#include "core/model/Project.h"
+#include "core/sim/BoundaryChannel.h"
+#include "core/sim/CoolantNetwork.h"
+#include "core/sim/SparsityBuilder.h"
+#include "core/sim/VehicleModel.h"
 
 namespace tmsarch {
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "enumerate/Coverage.h"
+#include "core/enumerate/Coverage.h"
 
 namespace tmsarch {
 namespace {
@@ -81,8 +81,8 @@ TEST(ComplexityDistribution, CountsPerFactorInIncreasingOrder) {
 
 #include <numeric>
 
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "enumerate/CycleSearch.h"
+#include "core/enumerate/CycleSearch.h"
 
 namespace tmsarch {
 namespace {

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "enumerate/Enumerator.h"
-#include "model/ArchitectureFile.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

@@ -1,4 +1,4 @@
-#include "EnumerateTestSupport.h"
+#include "tests/core/enumerate/EnumerateTestSupport.h"
 
 #include <algorithm>
 #include <functional>
@@ -12,7 +12,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/isomorphism.hpp>
 
-#include "model/ModeAnalysis.h"
+#include "core/model/ModeAnalysis.h"
 
 namespace tmsarch::test {
 

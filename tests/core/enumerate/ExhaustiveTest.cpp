@@ -6,12 +6,12 @@
 #include <set>
 #include <unordered_set>
 
-#include "EnumerateTestSupport.h"
-#include "enumerate/CanonicalForm.h"
-#include "enumerate/Enumerator.h"
-#include "enumerate/Reduction.h"
-#include "enumerate/SequenceRunner.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/CanonicalForm.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/enumerate/Reduction.h"
+#include "core/enumerate/SequenceRunner.h"
+#include "core/model/ProjectFile.h"
+#include "tests/core/enumerate/EnumerateTestSupport.h"
 
 namespace tmsarch {
 namespace {

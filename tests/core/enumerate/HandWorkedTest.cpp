@@ -4,9 +4,9 @@
 
 #include <set>
 
-#include "EnumerateTestSupport.h"
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
+#include "tests/core/enumerate/EnumerateTestSupport.h"
 
 namespace tmsarch {
 namespace {

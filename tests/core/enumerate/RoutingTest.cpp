@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "EnumerateTestSupport.h"
-#include "enumerate/Enumerator.h"
-#include "model/ModeAnalysis.h"
-#include "model/ProjectFile.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/ProjectFile.h"
+#include "tests/core/enumerate/EnumerateTestSupport.h"
 
 namespace tmsarch {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "../valves/HandArchitectures.h"
-#include "hydraulics/FlowCheckedValves.h"
-#include "valves/ValvePlacer.h"
-#include "verify/Verifier.h"
+#include "core/hydraulics/FlowCheckedValves.h"
+#include "core/valves/ValvePlacer.h"
+#include "core/verify/Verifier.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

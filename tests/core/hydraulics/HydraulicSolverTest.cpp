@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "hydraulics/ElementLaw.h"
-#include "hydraulics/HydraulicSolver.h"
+#include "core/hydraulics/ElementLaw.h"
+#include "core/hydraulics/HydraulicSolver.h"
 
 namespace tmsarch {
 namespace {

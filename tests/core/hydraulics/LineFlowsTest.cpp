@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "../valves/HandArchitectures.h"
-#include "hydraulics/LineFlows.h"
-#include "plant/PlantBuilder.h"
+#include "core/hydraulics/LineFlows.h"
+#include "core/plant/PlantBuilder.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

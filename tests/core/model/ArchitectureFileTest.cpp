@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/ArchitectureFile.h"
-#include "model/AtomicFile.h"
-#include "model/ProjectFile.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

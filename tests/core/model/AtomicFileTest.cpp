@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 
 namespace tmsarch {
 namespace {

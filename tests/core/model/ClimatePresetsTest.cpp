@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "model/ClimatePresets.h"
-#include "model/ProjectFile.h"
+#include "core/model/ClimatePresets.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

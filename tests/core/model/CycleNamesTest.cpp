@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "ProjectTestSupport.h"
-#include "model/CycleNames.h"
+#include "core/model/CycleNames.h"
+#include "tests/core/model/ProjectTestSupport.h"
 
 namespace tmsarch {
 namespace {

@@ -2,8 +2,8 @@
 // (docs/method.md#exploring-the-metrics).
 #include <gtest/gtest.h>
 
-#include "ProjectTestSupport.h"
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
+#include "tests/core/model/ProjectTestSupport.h"
 
 namespace tmsarch {
 namespace {

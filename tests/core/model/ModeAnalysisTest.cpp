@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "model/ModeAnalysis.h"
-#include "model/ProjectFile.h"
+#include "core/model/ModeAnalysis.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "ProjectTestSupport.h"
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
+#include "tests/core/model/ProjectTestSupport.h"
 
 namespace tmsarch {
 namespace {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "model/Diagnostic.h"
-#include "model/ProjectFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ProjectFile.h"
 
 namespace tmsarch::testing {
 

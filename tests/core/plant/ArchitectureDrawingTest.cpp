@@ -8,12 +8,12 @@
 #include <set>
 #include <thread>
 
-#include "../valves/HandArchitectures.h"
-#include "model/ArchitectureFile.h"
-#include "plant/ArchitectureDot.h"
-#include "plant/ArchitectureGraphml.h"
-#include "plant/ArchitectureLayout.h"
-#include "plant/GraphvizLock.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/plant/ArchitectureDot.h"
+#include "core/plant/ArchitectureGraphml.h"
+#include "core/plant/ArchitectureLayout.h"
+#include "core/plant/GraphvizLock.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

@@ -5,9 +5,9 @@
 #include <regex>
 #include <sstream>
 
-#include "../valves/HandArchitectures.h"
-#include "plant/ArchitectureCsv.h"
-#include "plant/ArchitectureGraphml.h"
+#include "core/plant/ArchitectureCsv.h"
+#include "core/plant/ArchitectureGraphml.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

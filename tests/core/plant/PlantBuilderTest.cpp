@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <map>
 
-#include "../valves/HandArchitectures.h"
-#include "model/Diagnostic.h"
-#include "plant/PlantBuilder.h"
+#include "core/model/Diagnostic.h"
+#include "core/plant/PlantBuilder.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "Commands.h"
-#include "enumerate/Enumerator.h"
-#include "model/ArchitectureFile.h"
-#include "model/ProjectFile.h"
-#include "valves/ValvePlacer.h"
+#include "app/cli/Commands.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/model/ProjectFile.h"
+#include "core/valves/ValvePlacer.h"
 
 namespace tmsarch::cli {
 namespace {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sim/CvodeIntegrator.h"
+#include "core/sim/CvodeIntegrator.h"
 
 namespace tmsarch {
 namespace {

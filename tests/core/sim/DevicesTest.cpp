@@ -3,16 +3,16 @@
 #include <cmath>
 #include <random>
 
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
-#include "plant/PlantBuilder.h"
-#include "sim/CvodeIntegrator.h"
-#include "sim/GroupFlows.h"
-#include "sim/Simulator.h"
-#include "sim/ThermalModel.h"
-#include "sim/devices/Battery.h"
-#include "sim/devices/Cabin.h"
-#include "valves/ValvePlacer.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
+#include "core/plant/PlantBuilder.h"
+#include "core/sim/CvodeIntegrator.h"
+#include "core/sim/GroupFlows.h"
+#include "core/sim/Simulator.h"
+#include "core/sim/ThermalModel.h"
+#include "core/sim/devices/Battery.h"
+#include "core/sim/devices/Cabin.h"
+#include "core/valves/ValvePlacer.h"
 
 namespace tmsarch {
 namespace {

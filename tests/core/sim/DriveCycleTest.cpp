@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "model/Diagnostic.h"
-#include "sim/DriveCycle.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/DriveCycle.h"
 
 namespace tmsarch {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sim/EnergyAudit.h"
+#include "core/sim/EnergyAudit.h"
 
 namespace tmsarch {
 namespace {

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Project.h"
-#include "plant/PlantNetwork.h"
+#include "core/model/Project.h"
+#include "core/plant/PlantNetwork.h"
 
 namespace tmsarch::testing {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "model/ProjectFile.h"
-#include "sim/ModeSelector.h"
+#include "core/model/ProjectFile.h"
+#include "core/sim/ModeSelector.h"
 
 namespace tmsarch {
 namespace {

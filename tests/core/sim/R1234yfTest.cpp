@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/devices/R1234yf.h"
+#include "core/sim/devices/R1234yf.h"
 
 namespace tmsarch {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <atomic>
 
-#include "HandPlant.h"
-#include "model/ProjectFile.h"
-#include "sim/Simulator.h"
+#include "core/model/ProjectFile.h"
+#include "core/sim/Simulator.h"
+#include "tests/core/sim/HandPlant.h"
 
 namespace tmsarch {
 namespace {

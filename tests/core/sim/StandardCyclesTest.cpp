@@ -5,9 +5,9 @@
 #include <regex>
 #include <sstream>
 
-#include "model/Diagnostic.h"
-#include "sim/Sha256.h"
-#include "sim/StandardCycles.h"
+#include "core/model/Diagnostic.h"
+#include "core/sim/Sha256.h"
+#include "core/sim/StandardCycles.h"
 
 namespace tmsarch {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "hydraulics/HydraulicSolver.h"
-#include "sim/CvodeIntegrator.h"
-#include "sim/ThermalModel.h"
+#include "core/hydraulics/HydraulicSolver.h"
+#include "core/sim/CvodeIntegrator.h"
+#include "core/sim/ThermalModel.h"
 
 namespace tmsarch {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sim/VehicleModel.h"
+#include "core/sim/VehicleModel.h"
 
 namespace tmsarch {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "SyntheticStudy.h"
-#include "study/ArchitectureFeatures.h"
+#include "core/study/ArchitectureFeatures.h"
+#include "tests/core/study/SyntheticStudy.h"
 
 namespace tmsarch {
 namespace {

@@ -1,8 +1,8 @@
 tmsarch_add_gtest(test_study
-  SOURCES ParetoTest.cpp ObjectiveTest.cpp StudyPipelineTest.cpp SvgChartTest.cpp ResultsFilesTest.cpp
-          StudyReportTest.cpp StudyDirectoryTest.cpp StudyDirectoryReaderTest.cpp SankeyChartTest.cpp
-          ModeSequencesTest.cpp ExplanationReportTest.cpp DecisionTreeTest.cpp ConfusionTest.cpp ArchitectureFeaturesTest.cpp
-          FrontExplanationTest.cpp FrontExplanationReportTest.cpp ScenarioResultCodecTest.cpp EnumerationFilesTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
+  SOURCES ParetoTest.cpp ObjectiveTest.cpp StudyPipelineTest.cpp ResultsFilesTest.cpp
+          StudyDirectoryTest.cpp StudyDirectoryReaderTest.cpp
+          ModeSequencesTest.cpp DecisionTreeTest.cpp ConfusionTest.cpp ArchitectureFeaturesTest.cpp
+          FrontExplanationTest.cpp ScenarioResultCodecTest.cpp EnumerationFilesTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
           RobustFrontTest.cpp
   LIBS tmsarch_study)
 
@@ -15,7 +15,7 @@ if(TARGET tmsarch-cli)
   set(study_out "${CMAKE_CURRENT_BINARY_DIR}/cli-study-out")
   # A build without the Qt layers (the sanitizer build) writes no PDF.
   set(study_files "results.json results.csv run.json report.html features.json")
-  if(TARGET tmsarch_report)
+  if(TARGET tmsarch_pdf)
     string(APPEND study_files " report.pdf")
   endif()
   add_test(NAME cli_study_writes_every_output

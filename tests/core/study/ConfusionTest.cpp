@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "study/Confusion.h"
+#include "core/study/Confusion.h"
 
 namespace tmsarch {
 namespace {

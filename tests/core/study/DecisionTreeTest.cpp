@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "study/DecisionTree.h"
+#include "core/study/DecisionTree.h"
 
 namespace tmsarch {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "enumerate/Coverage.h"
-#include "model/Diagnostic.h"
-#include "study/EnumerationFiles.h"
+#include "core/enumerate/Coverage.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/EnumerationFiles.h"
 
 namespace tmsarch {
 namespace {

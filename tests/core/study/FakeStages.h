@@ -6,10 +6,10 @@
 #include <string>
 #include <thread>
 
-#include "model/CycleNames.h"
-#include "model/Diagnostic.h"
-#include "model/ProjectFile.h"
-#include "study/StudyStages.h"
+#include "core/model/CycleNames.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/StudyStages.h"
 
 namespace tmsarch::testing {
 

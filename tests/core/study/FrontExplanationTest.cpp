@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "PlantedStudy.h"
-#include "model/Diagnostic.h"
-#include "study/FrontExplanation.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/FrontExplanation.h"
+#include "tests/core/study/PlantedStudy.h"
 
 namespace tmsarch {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "study/ModeSequences.h"
+#include "core/study/ModeSequences.h"
 
 namespace tmsarch {
 namespace {

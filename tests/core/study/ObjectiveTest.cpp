@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "study/Objective.h"
+#include "core/study/Objective.h"
 
 namespace tmsarch {
 namespace {

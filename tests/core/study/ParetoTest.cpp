@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "study/Pareto.h"
+#include "core/study/Pareto.h"
 
 namespace tmsarch {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "SyntheticStudy.h"
+#include "tests/core/study/SyntheticStudy.h"
 
 namespace tmsarch::testing {
 

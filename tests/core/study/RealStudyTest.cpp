@@ -4,10 +4,10 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
-#include "model/ProjectFile.h"
+#include "core/model/ProjectFile.h"
 
-#include "study/ResultsFiles.h"
-#include "study/Study.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/Study.h"
 
 namespace tmsarch {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "SyntheticStudy.h"
-#include "model/ArchitectureFile.h"
-#include "study/ResultsFiles.h"
+#include "core/model/ArchitectureFile.h"
+#include "core/study/ResultsFiles.h"
+#include "tests/core/study/SyntheticStudy.h"
 
 namespace tmsarch {
 namespace {

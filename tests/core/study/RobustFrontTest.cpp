@@ -7,12 +7,12 @@
 #include <map>
 #include <mutex>
 
-#include "FakeStages.h"
-#include "model/ComponentKinds.h"
-#include "study/ParameterSampling.h"
-#include "study/ResultsFiles.h"
-#include "study/RobustFront.h"
-#include "study/StudyStages.h"
+#include "core/model/ComponentKinds.h"
+#include "core/study/ParameterSampling.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/RobustFront.h"
+#include "core/study/StudyStages.h"
+#include "tests/core/study/FakeStages.h"
 
 namespace tmsarch {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "model/Diagnostic.h"
-#include "model/ProjectFile.h"
-#include "study/ScenarioCycles.h"
-#include "study/StudyStages.h"
+#include "core/model/Diagnostic.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/ScenarioCycles.h"
+#include "core/study/StudyStages.h"
 
 namespace tmsarch {
 namespace {

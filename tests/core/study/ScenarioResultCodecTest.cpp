@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "SyntheticStudy.h"
-#include "study/ResultsFiles.h"
-#include "study/ScenarioResultCodec.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/ScenarioResultCodec.h"
+#include "tests/core/study/SyntheticStudy.h"
 
 namespace tmsarch {
 namespace {

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "SyntheticStudy.h"
-#include "model/AtomicFile.h"
-#include "model/ProjectFile.h"
-#include "study/ResultsFiles.h"
-#include "study/StudyDirectoryReader.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/StudyDirectoryReader.h"
+#include "tests/core/study/SyntheticStudy.h"
 
 namespace tmsarch {
 namespace {

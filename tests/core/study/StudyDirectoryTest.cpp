@@ -10,10 +10,10 @@
 #include <optional>
 #include <sstream>
 
-#include "model/AtomicFile.h"
-#include "model/Diagnostic.h"
-#include "study/DirectoryLock.h"
-#include "study/StudyDirectory.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/DirectoryLock.h"
+#include "core/study/StudyDirectory.h"
 
 namespace tmsarch {
 namespace {

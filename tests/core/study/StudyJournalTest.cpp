@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "model/Diagnostic.h"
-#include "study/StudyJournal.h"
+#include "core/model/Diagnostic.h"
+#include "core/study/StudyJournal.h"
 
 namespace tmsarch {
 namespace {

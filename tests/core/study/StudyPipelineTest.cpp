@@ -10,13 +10,13 @@
 #include <mutex>
 #include <thread>
 
-#include "FakeStages.h"
-#include "model/ProjectSchema.h"
-#include "study/Objective.h"
-#include "study/ResultsFiles.h"
-#include "study/SimulationBackend.h"
-#include "study/StudyMetrics.h"
-#include "study/StudyStages.h"
+#include "core/model/ProjectSchema.h"
+#include "core/study/Objective.h"
+#include "core/study/ResultsFiles.h"
+#include "core/study/SimulationBackend.h"
+#include "core/study/StudyMetrics.h"
+#include "core/study/StudyStages.h"
+#include "tests/core/study/FakeStages.h"
 
 namespace tmsarch {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "model/ProjectFile.h"
-#include "study/Study.h"
+#include "core/model/ProjectFile.h"
+#include "core/study/Study.h"
 
 namespace tmsarch::testing {
 

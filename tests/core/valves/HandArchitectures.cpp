@@ -1,7 +1,7 @@
-#include "HandArchitectures.h"
+#include "tests/core/valves/HandArchitectures.h"
 
-#include "model/ProjectFile.h"
-#include "valves/ArchitectureComplexity.h"
+#include "core/model/ProjectFile.h"
+#include "core/valves/ArchitectureComplexity.h"
 
 namespace tmsarch::testing {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "model/Architecture.h"
-#include "model/Project.h"
+#include "core/model/Architecture.h"
+#include "core/model/Project.h"
 
 namespace tmsarch::testing {
 

@@ -3,7 +3,7 @@
 #include <bit>
 #include <random>
 
-#include "valves/HittingSet.h"
+#include "core/valves/HittingSet.h"
 
 namespace tmsarch {
 namespace {

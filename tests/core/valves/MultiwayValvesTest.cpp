@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "HandArchitectures.h"
-#include "valves/ArchitectureComplexity.h"
-#include "valves/MultiwayValves.h"
+#include "core/valves/ArchitectureComplexity.h"
+#include "core/valves/MultiwayValves.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

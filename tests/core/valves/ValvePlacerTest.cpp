@@ -4,11 +4,11 @@
 #include <numeric>
 #include <random>
 
-#include "HandArchitectures.h"
-#include "model/Diagnostic.h"
-#include "valves/ValvePlacer.h"
-#include "valves/ValveProblem.h"
-#include "valves/ValveSearch.h"
+#include "core/model/Diagnostic.h"
+#include "core/valves/ValvePlacer.h"
+#include "core/valves/ValveProblem.h"
+#include "core/valves/ValveSearch.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

@@ -2,12 +2,12 @@
 
 #include <set>
 
-#include "enumerate/Enumerator.h"
-#include "model/ProjectFile.h"
-#include "valves/ValvePlacer.h"
-#include "valves/ValveProblem.h"
-#include "valves/ValveSearch.h"
-#include "verify/Verifier.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/model/ProjectFile.h"
+#include "core/valves/ValvePlacer.h"
+#include "core/valves/ValveProblem.h"
+#include "core/valves/ValveSearch.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch {
 namespace {

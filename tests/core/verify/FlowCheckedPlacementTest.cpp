@@ -3,11 +3,11 @@
 #include <iostream>
 #include <string>
 
-#include "enumerate/Enumerator.h"
-#include "hydraulics/FlowCheckedValves.h"
-#include "model/ProjectFile.h"
-#include "valves/ValvePlacer.h"
-#include "verify/Verifier.h"
+#include "core/enumerate/Enumerator.h"
+#include "core/hydraulics/FlowCheckedValves.h"
+#include "core/model/ProjectFile.h"
+#include "core/valves/ValvePlacer.h"
+#include "core/verify/Verifier.h"
 
 namespace tmsarch {
 namespace {

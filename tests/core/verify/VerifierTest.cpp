@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "../valves/HandArchitectures.h"
-#include "valves/ArchitectureComplexity.h"
-#include "verify/Verifier.h"
+#include "core/valves/ArchitectureComplexity.h"
+#include "core/verify/Verifier.h"
+#include "tests/core/valves/HandArchitectures.h"
 
 namespace tmsarch {
 namespace {

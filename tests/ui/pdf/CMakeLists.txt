@@ -1,0 +1,3 @@
+tmsarch_add_gtest(test_pdf
+  SOURCES PdfReportTest.cpp
+  LIBS tmsarch_pdf)

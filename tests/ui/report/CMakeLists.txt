@@ -1,3 +1,0 @@
-tmsarch_add_gtest(test_report
-  SOURCES PdfReportTest.cpp
-  LIBS tmsarch_report)
