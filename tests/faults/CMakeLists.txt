@@ -15,5 +15,7 @@ target_link_libraries(test_faults PRIVATE nlohmann_json::nlohmann_json GTest::gt
 target_compile_definitions(test_faults PRIVATE
   TMSARCH_CLI_PATH="$<TARGET_FILE:tmsarch-cli>"
   TMSARCH_FAULTS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# Links no project library, so it names the include root itself.
+target_include_directories(test_faults PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(test_faults tmsarch-cli)
 gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults TIMEOUT 120)
