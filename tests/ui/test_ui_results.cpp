@@ -1,7 +1,7 @@
 // The results views against hand-made study results: the Pareto chart fits
 // its axes to the data on every change, keeps the legend off the data,
 // zooms and fits back, names a hovered point with both values and says that
-// lower is better; results go out of date after an edit and are closed by
+// lower is better, draws the robust front; results go out of date after an edit and are closed by
 // New; quitting with an invalid project does not crash.
 #include <qcustomplot.h>
 #include <QApplication>
@@ -206,6 +206,53 @@ class ResultsTest : public QObject {
       for (int i = 0; i < axis->count(); ++i)
         QVERIFY2(!axis->itemText(i).contains("Eq."), qPrintable(axis->itemText(i)));
     QVERIFY(chart->yAxisChoice()->findText("performance objective") >= 0);
+  }
+
+  // The robust front (docs/method.md#robust-front): a bar from p5 to p95 of
+  // the objective and a disc as opaque as P(Pareto), only while the vertical
+  // axis shows the objective; the hover names P(Pareto).
+  void robustFrontDrawsErrorBarsAndOpacityByProbability() {
+    MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    ParetoChart* chart = w.paretoChart();
+    StudyResult study = handMadeStudy(w.document()->project());
+    study.uncertainty.samples = 20;
+    Robustness robust;
+    robust.samples = 20;
+    robust.onFront = 15;
+    robust.probability = 0.75;
+    robust.withObjective = 20;
+    robust.mean = 1.86;
+    robust.stdDev = 0.01;
+    robust.p5 = 1.84;
+    robust.p95 = 1.90;
+    study.architectures[19].robustness = robust;  // arch-020 at (51, 1.87)
+    Robustness never = robust;
+    never.onFront = 0;
+    never.probability = 0;
+    study.architectures[3].robustness = never;
+    showResults(w, study);
+    const auto bar = chart->robustness().barRange(19);
+    QVERIFY(bar);
+    QCOMPARE(bar->first, 1.84);
+    QCOMPARE(bar->second, 1.90);
+    QCOMPARE(*chart->robustness().discAlpha(19), 191);  // 0.75 x 255, rounded
+    QCOMPARE(*chart->robustness().discAlpha(3), 0);
+    QVERIFY(!chart->robustness().barRange(0));  // no samples for arch-001
+    const QPoint pixel = chart->pointPixel(19)->toPoint();
+    QMouseEvent hover(QEvent::MouseMove, QPointF(pixel), QPointF(chart->plot()->mapToGlobal(pixel)), Qt::NoButton,
+                      Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(chart->plot(), &hover);
+    QCOMPARE(chart->hoverText(),
+             QString("arch-020: complexity factor = 51, performance objective = 1.87, P(Pareto) = 0.75"));
+    // Another vertical metric: the samples say nothing about it.
+    chart->setAxes(StudyMetric::ComplexityFactor, StudyMetric::WeightedEnergy);
+    QVERIFY(!chart->robustness().barRange(19));
+    chart->setAxes(StudyMetric::ComplexityFactor, StudyMetric::Objective);
+    QVERIFY(chart->robustness().barRange(19));
   }
 
   void editsMakeResultsOutOfDateAndNewClosesThem() {

@@ -111,6 +111,7 @@ class MainWindow : public QMainWindow {
   // Takes the user to the editor, and the row, a problem is about.
   void goToProblem(const ProblemTarget& target);
   QAction* runAction() const { return run_; }
+  QAction* undoAction() const { return undo_; }
   QAction* exportAction() const { return export_; }
   QAction* exportArchitectureAction() const { return exportArchitecture_; }
   QAction* copySvgAction() const { return copySvg_; }

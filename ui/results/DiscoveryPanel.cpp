@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "core/report/CoverageTables.h"
 #include "core/study/CoverageFigures.h"
 #include "ui/study/StudyResults.h"
 

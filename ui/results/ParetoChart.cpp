@@ -43,7 +43,8 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
       yChoice_(metricCombo(tr("Metric on the vertical axis (minimised)"))),
       plot_(new QCustomPlot),
       hover_(new QLabel),
-      fit_(new QPushButton(tr("&Fit"))) {
+      fit_(new QPushButton(tr("&Fit"))),
+      robust_(plot_) {
   fit_->setToolTip(tr("Show every point again after zooming (wheel) or panning (drag)"));
   auto* axes = new QHBoxLayout;
   auto* xLabel = new QLabel(tr("&x:"));
@@ -157,6 +158,12 @@ void ParetoChart::rebuild() {
   }
   plot_->graph(kAll)->setData(ax, ay, true);
   plot_->graph(kFront)->setData(fx, fy, true);
+  std::vector<ParetoRobustnessOverlay::Mark> marks;
+  if (my == StudyMetric::Objective)
+    for (const Point& p : points_)
+      if (const ArchitectureResult* r = results_->at(p.row); r && r->robustness && r->robustness->p5)
+        marks.push_back({p.row, p.x, p.y, *r->robustness->p5, *r->robustness->p95, r->robustness->probability});
+  robust_.show(marks);
   plot_->xAxis->setLabel(metricText(mx));
   plot_->yAxis->setLabel(metricText(my));
   fitToData();
@@ -271,7 +278,8 @@ void ParetoChart::mouseMoved(QMouseEvent* event) {
                            .arg(results_->metric(row, mx).value_or(0), 0, 'g', 4)
                            .arg(yChoice_->currentText())
                            .arg(results_->metric(row, my).value_or(0), 0, 'g', 4)
-                           .arg(r->pareto ? tr(" (Pareto)") : QString());
+                           .arg(r->pareto ? tr(" (Pareto)") : QString()) +
+                       (r->robustness ? tr(", P(Pareto) = %1").arg(r->robustness->probability, 0, 'f', 2) : QString());
   hover_->setText(text);
   QToolTip::showText(plot_->mapToGlobal(event->position().toPoint()), text, plot_);
 }

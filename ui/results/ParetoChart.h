@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/study/StudyMetrics.h"
+#include "ui/results/ParetoRobustnessOverlay.h"
 
 class QComboBox;
 class QCustomPlot;
@@ -25,7 +26,8 @@ class StudyResults;
 // dragging pans and "Fit" shows everything again. The legend sits below the
 // plot, never over a point. Hovering a point names the architecture and its
 // two values; clicking it makes it the current architecture everywhere; the
-// current architecture chosen elsewhere is ringed in red.
+// current architecture chosen elsewhere is ringed in red. A study with a
+// robust front adds its error bars and opacities (ParetoRobustnessOverlay).
 class ParetoChart : public QWidget {
   Q_OBJECT
  public:
@@ -48,6 +50,7 @@ class ParetoChart : public QWidget {
   int highlightedRow() const { return highlighted_; }
   QString hoverText() const;
   QString betterText() const;  // the note above the plot on which way is better
+  const ParetoRobustnessOverlay& robustness() const { return robust_; }
 
  private:
   void rebuild();
@@ -71,6 +74,7 @@ class ParetoChart : public QWidget {
   QCPTextElement* better_ = nullptr;
   QPushButton* fit_;
   std::vector<Point> points_;
+  ParetoRobustnessOverlay robust_;
   int highlighted_ = -1;
   std::function<bool(int)> shown_;
 };

@@ -5,6 +5,7 @@
 #include <QFormLayout>
 #include <QSpinBox>
 
+#include "core/model/ProjectSchema.h"
 #include "ui/document/ProjectDocument.h"
 
 namespace tmsarch::ui {
@@ -17,7 +18,9 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
       policy_(new QComboBox),
       exhaustive_(new QCheckBox(tr("e&xhaustive search (memoized, budgeted)"))),
       threads_(new QSpinBox),
-      multiway_(new QCheckBox(tr("report &multi-way valves"))) {
+      multiway_(new QCheckBox(tr("report &multi-way valves"))),
+      uncertaintySamples_(new QSpinBox),
+      uncertaintySeed_(new QSpinBox) {
   sequences_->setRange(1, 100000);
   sequences_->setToolTip(tr("Random mode sequences sampled (the paper used 150)"));
   seed_->setRange(0, 1 << 30);
@@ -29,7 +32,15 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
   threads_->setRange(0, 256);
   threads_->setSpecialValueText(tr("all cores"));
   threads_->setToolTip(tr("Worker threads; results never depend on it"));
-  for (QSpinBox* s : {sequences_, seed_, threads_}) s->setKeyboardTracking(false);
+  uncertaintySamples_->setRange(0, schema::kMaxUncertaintySamples);
+  uncertaintySamples_->setSpecialValueText(tr("none"));
+  uncertaintySamples_->setToolTip(
+      tr("Robust front: samples of the uncertain parameters (the project's spreads); each candidate's objective "
+         "scenarios run again per sample and the results give its probability of being on the front"));
+  uncertaintySeed_->setRange(0, 1 << 30);
+  uncertaintySeed_->setToolTip(tr("Seed of the parameter samples; same seed, same samples"));
+  for (QSpinBox* s : {sequences_, seed_, threads_, uncertaintySamples_, uncertaintySeed_})
+    s->setKeyboardTracking(false);
   auto* form = new QFormLayout(this);
   form->addRow(tr("&Sequences"), sequences_);
   form->addRow(tr("S&eed"), seed_);
@@ -37,6 +48,8 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
   form->addRow(exhaustive_);
   form->addRow(tr("&Threads"), threads_);
   form->addRow(multiway_);
+  form->addRow(tr("&Robust-front samples"), uncertaintySamples_);
+  form->addRow(tr("Sample see&d"), uncertaintySeed_);
 
   auto edit = [this](const QString& what, auto change) { document_->edit(what, [&](Project& p) { change(p.study); }); };
   connect(sequences_, &QSpinBox::valueChanged, this,
@@ -54,19 +67,32 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
           [edit](int v) { edit(tr("Change threads"), [v](StudySettings& s) { s.threads = v; }); });
   connect(multiway_, &QCheckBox::toggled, this,
           [edit](bool on) { edit(tr("Change multi-way valves"), [on](StudySettings& s) { s.multiwayValves = on; }); });
+  auto editUncertainty = [this](const QString& what, auto change) {
+    document_->edit(what, [&](Project& p) { change(p.uncertainty); });
+  };
+  connect(uncertaintySamples_, &QSpinBox::valueChanged, this, [editUncertainty](int v) {
+    editUncertainty(tr("Change robust-front samples"), [v](UncertaintySettings& u) { u.samples = v; });
+  });
+  connect(uncertaintySeed_, &QSpinBox::valueChanged, this, [editUncertainty](int v) {
+    editUncertainty(tr("Change sample seed"), [v](UncertaintySettings& u) { u.seed = static_cast<std::uint64_t>(v); });
+  });
   connect(document_, &ProjectDocument::projectChanged, this, &StudySettingsForm::refresh);
   refresh();
 }
 
 void StudySettingsForm::refresh() {
   const StudySettings& s = document_->project().study;
-  const QSignalBlocker b1(sequences_), b2(seed_), b3(policy_), b4(exhaustive_), b5(threads_), b6(multiway_);
+  const QSignalBlocker b1(sequences_), b2(seed_), b3(policy_), b4(exhaustive_), b5(threads_), b6(multiway_),
+      b7(uncertaintySamples_), b8(uncertaintySeed_);
   sequences_->setValue(s.sequences);
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, 1u << 30)));
   policy_->setCurrentIndex(policy_->findData(static_cast<int>(s.policy)));
   exhaustive_->setChecked(s.exhaustive);
   threads_->setValue(s.threads);
   multiway_->setChecked(s.multiwayValves);
+  const UncertaintySettings& u = document_->project().uncertainty;
+  uncertaintySamples_->setValue(u.samples);
+  uncertaintySeed_->setValue(static_cast<int>(std::min<std::uint64_t>(u.seed, 1u << 30)));
 }
 
 }  // namespace tmsarch::ui

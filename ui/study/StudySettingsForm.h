@@ -11,11 +11,13 @@ namespace tmsarch::ui {
 class ProjectDocument;
 
 // The study settings of the project (docs/method.md#enumeration, docs/method.md#files): sampled sequences,
-// seed, branching policy, exhaustive search and threads.
+// seed, branching policy, exhaustive search, threads and the robust front's
+// parameter samples (docs/method.md#robust-front).
 class StudySettingsForm : public QWidget {
   Q_OBJECT
  public:
   explicit StudySettingsForm(ProjectDocument* document, QWidget* parent = nullptr);
+  QSpinBox* uncertaintySamplesEdit() const { return uncertaintySamples_; }
 
  private:
   void refresh();
@@ -27,6 +29,8 @@ class StudySettingsForm : public QWidget {
   QCheckBox* exhaustive_;
   QSpinBox* threads_;
   QCheckBox* multiway_;
+  QSpinBox* uncertaintySamples_;
+  QSpinBox* uncertaintySeed_;
 };
 
 }  // namespace tmsarch::ui
