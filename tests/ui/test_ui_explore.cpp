@@ -1,7 +1,7 @@
 // The parallel-coordinates view: brushes drawn, moved and cleared with real
 // mouse drags filter the table, the Pareto chart and the comparison; they are
 // saved with the project and found again when it is reopened; the brushed
-// architectures export as CSV; the explanation beside the Pareto chart
+// architectures export as CSV; the explanation in the tab beside the Pareto chart
 // explains the Pareto set, and the brushed set while a brush is active. The
 // expected rows are worked out here from each architecture's metric values.
 #include <QFile>

@@ -93,21 +93,20 @@ MainWindow::MainWindow(QWidget* parent)
 
   auto* left = new QSplitter(Qt::Vertical);
   left->addWidget(table_);
-  auto* paretoAndWhy = new QSplitter;
-  paretoAndWhy->addWidget(pareto_);
-  paretoAndWhy->addWidget(explanation_);
   // The axis choices may be narrower than their longest metric name, so
-  // that the explanation beside the chart keeps room to be read.
+  // that the chart fits the left column of a 1024-pixel screen.
   for (QComboBox* axis : {pareto_->xAxisChoice(), pareto_->yAxisChoice()}) {
     axis->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     axis->setMinimumContentsLength(10);
   }
-  // Its own wrapped text must not widen the window past a 1024-pixel screen.
-  explanation_->setMinimumWidth(1);
-  paretoAndWhy->setSizes({380, 380});
-  chartTabs_->addTab(paretoAndWhy, tr("Pareto Chart"));
+  chartTabs_->addTab(pareto_, tr("Pareto Chart"));
   chartTabs_->addTab(explore_, tr("All Metrics"));
   chartTabs_->setTabToolTip(1, tr("Every metric on its own axis: drag on an axis to keep a range of it"));
+  // A tab of its own: beside the chart in a splitter it had no room in the
+  // left column at 1280 pixels, and its text needs the column's width.
+  chartTabs_->addTab(explanation_, tr("Why These"));
+  chartTabs_->setTabToolTip(2, tr("The structural features that set the Pareto set (or the brushed set) apart from "
+                                  "the rest, with the held-out accuracy of the rule"));
   chartTabs_->setDocumentMode(true);
   left->addWidget(chartTabs_);
   table_->proxy()->setBrushes(brushes_);
