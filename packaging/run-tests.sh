@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test job (what CI runs): installs what is missing, builds with warnings
-# as errors and runs every test, then builds the engine and command line
-# again under AddressSanitizer + UBSan and runs their tests.
+# as errors and runs every test, then builds everything but the benchmarks
+# again under AddressSanitizer + UBSan and runs every test again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/packaging/install-deps.sh"
@@ -12,14 +12,16 @@ echo "== build (-Wall -Wextra -Werror) and test" >&2
 "$root/packaging/build.sh" build-ci -DTMSARCH_WERROR=ON -DTMSARCH_BUILD_BENCHMARKS=ON
 (cd "$root/build-ci" && ctest --output-on-failure -j"$jobs")
 
-# The sanitizer pass leaves out the Qt layers: Qt's own allocations at exit
-# would drown the project's reports, and the engine is where the arithmetic is.
-# Warnings are not errors here: instrumentation makes GCC report false
+# The sanitizer pass covers everything but the benchmarks: the engine, the
+# command line, MPI and the desktop application with its Qt tests (quitting
+# with an invalid project, every dialog and drag). Qt's own allocations need
+# no suppression today; if one appears it is named in lsan.supp, not hidden by
+# leaving the UI out. Warnings are not errors here: instrumentation makes GCC report false
 # -Wmaybe-uninitialized in the standard library (std::regex); the build above
 # holds the code to -Werror.
-echo "== AddressSanitizer + UBSan build and test (core and command line)" >&2
+echo "== AddressSanitizer + UBSan build and test (engine, command line, desktop application)" >&2
 "$root/packaging/build.sh" build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMSARCH_SANITIZE=ON -DTMSARCH_WERROR=OFF \
-  -DTMSARCH_BUILD_UI=OFF -DTMSARCH_BUILD_BENCHMARKS=OFF
+  -DTMSARCH_BUILD_UI=ON -DTMSARCH_BUILD_BENCHMARKS=OFF
 # The suppression files name the system-library findings they silence and why.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$root/tests/sanitizers/asan.supp
 export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp
