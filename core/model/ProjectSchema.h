@@ -164,9 +164,20 @@ inline constexpr double kBandMax_C = 1000;
 
 // The metric keys a brush may name: those of StudyMetrics (core/study, a
 // layer above the model), which a test keeps equal to this list.
-inline constexpr const char* kBrushMetricKeys[] = {
-    "complexity_factor", "multiway_factor",      "valves", "objective", "weighted_energy",
-    "weighted_t_heat",   "weighted_battery_rise"};
+inline constexpr const char* kBrushMetricKeys[] = {"complexity_factor",
+                                                   "multiway_factor",
+                                                   "valves",
+                                                   "t_junctions",
+                                                   "cross_junctions",
+                                                   "lines",
+                                                   "objective",
+                                                   "weighted_energy",
+                                                   "weighted_t_heat",
+                                                   "weighted_battery_rise",
+                                                   "weighted_coolant_waste",
+                                                   "seasonal_cop",
+                                                   "weighted_cabin_heat",
+                                                   "weighted_battery_heat"};
 
 inline constexpr int kMaxModeNumber = 1000000;
 inline constexpr int kMaxSequences = 100000000;

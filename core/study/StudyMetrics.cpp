@@ -1,6 +1,7 @@
 #include "core/study/StudyMetrics.h"
 
 #include <array>
+#include <cmath>
 
 #include "core/study/Pareto.h"
 
@@ -12,16 +13,27 @@ struct MetricInfo {
   std::string_view key;
   std::string_view label;
   std::string_view unit;
+  MetricSense sense;
 };
 
-constexpr std::array<MetricInfo, 7> kMetrics = {{
-    {StudyMetric::ComplexityFactor, "complexity_factor", "complexity factor", ""},
-    {StudyMetric::MultiwayFactor, "multiway_factor", "complexity factor (multi-way valves)", ""},
-    {StudyMetric::Valves, "valves", "in-line valves", ""},
-    {StudyMetric::Objective, "objective", "performance objective", ""},
-    {StudyMetric::WeightedEnergy, "weighted_energy", "weighted energy, all scenarios", "kWh"},
-    {StudyMetric::WeightedHeatTime, "weighted_t_heat", "weighted time to comfort", "s"},
-    {StudyMetric::WeightedBatteryRise, "weighted_battery_rise", "weighted battery rise", "K"},
+constexpr MetricSense kMin = MetricSense::Minimise;
+constexpr std::array<MetricInfo, 14> kMetrics = {{
+    {StudyMetric::ComplexityFactor, "complexity_factor", "complexity factor", "", kMin},
+    {StudyMetric::MultiwayFactor, "multiway_factor", "complexity factor (multi-way valves)", "", kMin},
+    {StudyMetric::Valves, "valves", "in-line valves", "", kMin},
+    {StudyMetric::TJunctions, "t_junctions", "T-junctions", "", kMin},
+    {StudyMetric::CrossJunctions, "cross_junctions", "cross-junctions", "", kMin},
+    {StudyMetric::Lines, "lines", "coolant lines", "", kMin},
+    {StudyMetric::Objective, "objective", "performance objective", "", kMin},
+    {StudyMetric::WeightedEnergy, "weighted_energy", "weighted energy, all scenarios", "kWh", kMin},
+    {StudyMetric::WeightedHeatTime, "weighted_t_heat", "weighted time to comfort", "s", kMin},
+    {StudyMetric::WeightedBatteryRise, "weighted_battery_rise", "weighted battery rise", "K", kMin},
+    {StudyMetric::WeightedCoolantWaste, "weighted_coolant_waste", "weighted coolant waste", "L/min", kMin},
+    {StudyMetric::SeasonalCop, "seasonal_cop", "seasonal heat-pump COP", "", MetricSense::Maximise},
+    {StudyMetric::WeightedCabinHeat, "weighted_cabin_heat", "weighted cabin heat exchange", "kWh",
+     MetricSense::Describe},
+    {StudyMetric::WeightedBatteryHeat, "weighted_battery_heat", "weighted battery heat exchange", "kWh",
+     MetricSense::Describe},
 }};
 
 const MetricInfo& info(StudyMetric metric) {
@@ -43,6 +55,52 @@ std::optional<double> weightedSum(const Project& project, const ArchitectureResu
   return sum;
 }
 
+// Time-mean of the flow diverted into branches that serve nothing over a run
+// (docs/method.md#metrics): each visited mode's waste weighted by the time
+// spent in it. Unset for a file of an older version without mode metrics.
+std::optional<double> timeMeanWaste_Lpm(const ScenarioResult& r) {
+  double flowTime = 0, time = 0;
+  for (const ModeMetrics& m : r.modes) {
+    flowTime += m.waste_Lpm * m.duration_s;
+    time += m.duration_s;
+  }
+  if (time <= 0) return std::nullopt;
+  return flowTime / time;
+}
+
+// Results files of older versions have no per-mode metrics; a metric made of
+// them is then unknown, not zero.
+bool everyRunHasModeMetrics(const ArchitectureResult& result) {
+  for (const ScenarioResult& s : result.scenarios)
+    if (s.ok && !timeMeanWaste_Lpm(s)) return false;
+  return true;
+}
+
+// Net heat into the cabin (or packs) over a run: the sum over the visited
+// modes, which is also the energy breakdown's to_cabin (to_battery).
+double netHeat_kWh(const ScenarioResult& r, double ModeMetrics::*member) {
+  double sum = 0;
+  for (const ModeMetrics& m : r.modes) sum += m.*member;
+  return sum;
+}
+
+// Heat the heat pump delivered for the modes' purposes over compressor
+// energy, both weighted over every scenario: the ratio of sums, so that a
+// short run with a high COP counts for its energy, not as one scenario in a
+// mean of ratios. Unset when the compressor never ran.
+std::optional<double> seasonalCop(const Project& project, const ArchitectureResult& result) {
+  if (!result.verified || result.scenarios.size() != project.scenarios.size()) return std::nullopt;
+  double useful = 0, compressor = 0;
+  for (std::size_t i = 0; i < project.scenarios.size(); ++i) {
+    const ScenarioResult& s = result.scenarios[i];
+    if (!s.ok) return std::nullopt;
+    useful += project.scenarios[i].weight * s.meanCop * s.compressorEnergy_kWh;
+    compressor += project.scenarios[i].weight * s.compressorEnergy_kWh;
+  }
+  if (compressor <= 0) return std::nullopt;
+  return useful / compressor;
+}
+
 }  // namespace
 
 std::string_view metricKey(StudyMetric metric) {
@@ -53,6 +111,9 @@ std::string_view metricLabel(StudyMetric metric) {
 }
 std::string_view metricUnit(StudyMetric metric) {
   return info(metric).unit;
+}
+MetricSense metricSense(StudyMetric metric) {
+  return info(metric).sense;
 }
 
 std::optional<StudyMetric> metricFromKey(std::string_view key) {
@@ -70,12 +131,25 @@ const std::vector<StudyMetric>& allMetrics() {
   return list;
 }
 
+const std::vector<StudyMetric>& paretoMetrics() {
+  static const std::vector<StudyMetric> list = [] {
+    std::vector<StudyMetric> out;
+    for (const MetricInfo& m : kMetrics)
+      if (m.sense != MetricSense::Describe) out.push_back(m.metric);
+    return out;
+  }();
+  return list;
+}
+
 std::optional<double> metricValue(const Project& project, const ArchitectureResult& result, StudyMetric metric) {
   const Complexity& c = result.arch.complexity;
   switch (metric) {
     case StudyMetric::ComplexityFactor: return c.factor;
     case StudyMetric::MultiwayFactor: return c.multiwayFactor;
     case StudyMetric::Valves: return c.valves;
+    case StudyMetric::TJunctions: return c.tJunctions;
+    case StudyMetric::CrossJunctions: return c.crossJunctions;
+    case StudyMetric::Lines: return c.lines;
     case StudyMetric::Objective: return result.objective;
     case StudyMetric::WeightedEnergy:
       return weightedSum(project, result, [](const ScenarioResult& r) { return r.energy_kWh; });
@@ -84,12 +158,31 @@ std::optional<double> metricValue(const Project& project, const ArchitectureResu
       return result.terms.tHeat_s;
     case StudyMetric::WeightedBatteryRise:
       return weightedSum(project, result, [](const ScenarioResult& r) { return r.batteryRise_K; });
+    case StudyMetric::WeightedCoolantWaste:
+      if (!everyRunHasModeMetrics(result)) return std::nullopt;
+      return weightedSum(project, result, [](const ScenarioResult& r) { return *timeMeanWaste_Lpm(r); });
+    case StudyMetric::SeasonalCop: return seasonalCop(project, result);
+    case StudyMetric::WeightedCabinHeat:
+      if (!everyRunHasModeMetrics(result)) return std::nullopt;
+      return weightedSum(project, result,
+                         [](const ScenarioResult& r) { return std::abs(netHeat_kWh(r, &ModeMetrics::cabinHeat_kWh)); });
+    case StudyMetric::WeightedBatteryHeat:
+      if (!everyRunHasModeMetrics(result)) return std::nullopt;
+      return weightedSum(project, result, [](const ScenarioResult& r) {
+        return std::abs(netHeat_kWh(r, &ModeMetrics::batteryHeat_kWh));
+      });
   }
   return std::nullopt;
 }
 
 std::vector<bool> paretoFrontOver(const Project& project, const std::vector<ArchitectureResult>& results, StudyMetric x,
                                   StudyMetric y) {
+  const MetricSense sx = metricSense(x), sy = metricSense(y);
+  if (sx == MetricSense::Describe || sy == MetricSense::Describe) return std::vector<bool>(results.size(), false);
+  // Every front is computed over minimised values: a maximised one is negated.
+  auto oriented = [](std::optional<double> v, MetricSense sense) {
+    return v && sense == MetricSense::Maximise ? std::optional<double>(-*v) : v;
+  };
   std::vector<ObjectivePoint> points;
   points.reserve(results.size());
   for (const ArchitectureResult& r : results) {
@@ -99,7 +192,7 @@ std::vector<bool> paretoFrontOver(const Project& project, const std::vector<Arch
       points.push_back({});
       continue;
     }
-    points.push_back({metricValue(project, r, x), metricValue(project, r, y)});
+    points.push_back({oriented(metricValue(project, r, x), sx), oriented(metricValue(project, r, y), sy)});
   }
   return paretoFront(points);
 }

@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QSplitter>
 #include <QTabWidget>
 #include <QTest>
 
@@ -66,26 +67,34 @@ int main(int argc, char** argv) {
   if (!w.openStudyResults(study)) return 1;
   w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
 
-  // The explanation of the Pareto set beside the chart.
-  w.chartTabs()->setCurrentIndex(0);
+  // The explanation of the Pareto set, in its tab beside the chart.
+  w.chartTabs()->setCurrentWidget(w.explanation());
+  for (int i = 0; i < 50 && w.explanation()->isPending(); ++i) QTest::qWait(100);
   if (!handOver(handshake, QStringLiteral("explanation"))) return 1;
 
-  // Two brushes drawn with the mouse: the lower half of the complexity
-  // factor and the better two thirds of the objective.
+  // Three brushes drawn with the mouse: the lower half of the complexity
+  // factor, the better two thirds of the objective and the upper half of the
+  // seasonal COP. The drawing column folded away by its splitter, as a user
+  // would, so that all fourteen axes are in view.
+  if (auto* split = w.findChild<QSplitter*>(QStringLiteral("resultsSplitter"))) split->setSizes({1280, 0});
   w.chartTabs()->setCurrentWidget(w.explore());
   QTest::qWait(300);
   ParallelCoordinatesView* view = w.explore()->view();
-  for (StudyMetric m : {StudyMetric::ComplexityFactor, StudyMetric::Objective}) {
+  for (StudyMetric m : {StudyMetric::ComplexityFactor, StudyMetric::Objective, StudyMetric::SeasonalCop}) {
     for (int a = 0; a < static_cast<int>(view->axes().size()); ++a) {
       if (view->axes()[static_cast<std::size_t>(a)] != m) continue;
       const auto [lo, hi] = *view->axisRange(a);
-      brush(view, m, lo, lo + (m == StudyMetric::Objective ? 0.66 : 0.5) * (hi - lo));
+      if (m == StudyMetric::SeasonalCop)
+        brush(view, m, lo + 0.5 * (hi - lo), hi);
+      else
+        brush(view, m, lo, lo + (m == StudyMetric::Objective ? 0.66 : 0.5) * (hi - lo));
     }
   }
   if (!handOver(handshake, QStringLiteral("parallel-coordinates"))) return 1;
 
   // The explanation of the brushed set.
-  w.chartTabs()->setCurrentIndex(0);
+  if (auto* split = w.findChild<QSplitter*>(QStringLiteral("resultsSplitter"))) split->setSizes({700, 700});
+  w.chartTabs()->setCurrentWidget(w.explanation());
   for (int i = 0; i < 50 && w.explanation()->isPending(); ++i) QTest::qWait(100);
   if (!handOver(handshake, QStringLiteral("explanation-brushed"))) return 1;
   w.document()->undoStack()->setClean();

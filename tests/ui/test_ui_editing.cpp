@@ -28,6 +28,7 @@
 
 #include "core/model/AtomicFile.h"
 #include "core/model/ProjectFile.h"
+#include "core/model/ProjectSchema.h"
 #include "tests/ui/UiTestSupport.h"
 #include "ui/components/ComponentLibraryEditor.h"
 #include "ui/document/ProjectDocument.h"
@@ -40,6 +41,7 @@
 #include "ui/scenarios/ScenarioTable.h"
 #include "ui/study/StudyProgressPanel.h"
 #include "ui/study/StudyRunner.h"
+#include "ui/study/StudySettingsForm.h"
 #include "ui/widgets/DiagnosticList.h"
 #include "ui/widgets/InputNote.h"
 #include "ui/widgets/ZoomableGraphicsView.h"
@@ -98,6 +100,33 @@ class EditingTest : public QObject {
              qPrintable(note->text()));
     QTRY_COMPARE(table->item(0, 4)->text(), QString("0"));
     QCOMPARE(w.document()->undoStack()->count(), 0);
+  }
+
+  void robustFrontSpreadsAreEditedInPercentAndUndone() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.tabs()->setCurrentIndex(MainWindow::StudyTab);
+    const std::vector<QDoubleSpinBox*>& edits = w.studySettings()->spreadEdits();
+    QCOMPARE(edits.size(), std::size(schema::kSpreadFields));
+    // The defaults shown in percent: UA 10 %, mass 5 %.
+    QCOMPARE(edits[0]->value(), 10.0);
+    QCOMPARE(edits[1]->value(), 5.0);
+    QDoubleSpinBox* ua = edits[0];
+    ua->setFocus();
+    ua->selectAll();
+    QTest::keyClicks(ua, "25");
+    QTest::keyClick(ua, Qt::Key_Return);
+    QCOMPARE(w.document()->project().uncertainty.spreads.ua, 0.25);
+    QCOMPARE(w.document()->project().uncertainty.spreads.mass, 0.05);
+    QCOMPARE(w.document()->undoStack()->count(), 1);
+    QCOMPARE(w.document()->undoStack()->undoText(), QString("Change UA spread"));
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->project().uncertainty.spreads.ua, 0.10);
+    QCOMPARE(ua->value(), 10.0);
+    // A spread of 100 % or more would let a value reach zero: not offered.
+    QCOMPARE(ua->maximum(), 99.9);
+    w.document()->undoStack()->setClean();
   }
 
   void aNegativePumpHeadIsRefusedNotMadePositive() {

@@ -155,10 +155,24 @@ class ExploreTest : public QObject {
       if (*lo < *hi) {
         QCOMPARE(range.first, *lo);
         QCOMPARE(range.second, *hi);
-        // Lower is better: the smallest value at the bottom.
+        // The smallest value at the bottom, whichever way is better.
         QVERIFY(*view()->valueY(a, *lo) > *view()->valueY(a, *hi));
       }
     }
+    // The junctions, lines and the physics each have an axis; those not
+    // better lower say which way they are.
+    for (StudyMetric m :
+         {StudyMetric::TJunctions, StudyMetric::CrossJunctions, StudyMetric::Lines, StudyMetric::WeightedCoolantWaste,
+          StudyMetric::SeasonalCop, StudyMetric::WeightedCabinHeat, StudyMetric::WeightedBatteryHeat})
+      QVERIFY(axisOf(view(), m) >= 0);
+    QCOMPARE(view()->axisTitle(axisOf(view(), StudyMetric::SeasonalCop)),
+             QStringLiteral("seasonal heat-pump COP, higher is better"));
+    QCOMPARE(view()->axisTitle(axisOf(view(), StudyMetric::WeightedCabinHeat)),
+             QStringLiteral("weighted cabin heat exchange [kWh], no better direction"));
+    QCOMPARE(view()->axisTitle(axisOf(view(), StudyMetric::WeightedCoolantWaste)),
+             QStringLiteral("weighted coolant waste [L/min]"));
+    // Wide enough for readable titles: the panel scrolls rather than crush them.
+    QVERIFY(view()->width() >= 14 * 76);
   }
 
   void draggingOnAnAxisFiltersTableChartAndSummary() {
@@ -309,13 +323,16 @@ class ExploreTest : public QObject {
     QFile file(path);
     QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
     const QStringList lines = QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    QCOMPARE(lines.value(0), QStringLiteral("id,verified,pareto,complexity_factor,multiway_factor,valves,objective,"
-                                            "weighted_energy_kWh,weighted_t_heat_s,weighted_battery_rise_K"));
+    QCOMPARE(lines.value(0),
+             QStringLiteral("id,verified,pareto,complexity_factor,multiway_factor,valves,t_junctions,cross_junctions,"
+                            "lines,objective,weighted_energy_kWh,weighted_t_heat_s,weighted_battery_rise_K,"
+                            "weighted_coolant_waste_Lpm,seasonal_cop,weighted_cabin_heat_kWh,"
+                            "weighted_battery_heat_kWh"));
     QCOMPARE(lines.size(), static_cast<int>(rows.size()) + 1);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const ArchitectureResult* r = window_->results()->at(rows[i]);
       const QStringList fields = lines[static_cast<int>(i) + 1].split(QLatin1Char(','));
-      QCOMPARE(fields.size(), 10);
+      QCOMPARE(fields.size(), 17);
       QCOMPARE(fields[0], QString::fromStdString(r->arch.id));
       QCOMPARE(fields[1], r->verified ? QStringLiteral("1") : QStringLiteral("0"));
       QCOMPARE(fields[2], r->pareto ? QStringLiteral("1") : QStringLiteral("0"));
@@ -323,9 +340,17 @@ class ExploreTest : public QObject {
       QVERIFY(fields[3].toDouble() >= brush.min && fields[3].toDouble() <= brush.max);
       const auto objective = window_->results()->metric(rows[i], StudyMetric::Objective);
       if (objective)
-        QVERIFY(std::abs(fields[6].toDouble() - *objective) <= 1e-9 * std::abs(*objective));
+        QVERIFY(std::abs(fields[9].toDouble() - *objective) <= 1e-9 * std::abs(*objective));
       else
-        QVERIFY(fields[6].isEmpty());
+        QVERIFY(fields[9].isEmpty());
+      QCOMPARE(fields[6].toDouble(), r->arch.complexity.tJunctions);
+      QCOMPARE(fields[7].toDouble(), r->arch.complexity.crossJunctions);
+      QCOMPARE(fields[8].toDouble(), r->arch.complexity.lines);
+      const auto cop = window_->results()->metric(rows[i], StudyMetric::SeasonalCop);
+      if (cop)
+        QVERIFY(std::abs(fields[14].toDouble() - *cop) <= 1e-9 * std::abs(*cop));
+      else
+        QVERIFY(fields[14].isEmpty());
     }
   }
 

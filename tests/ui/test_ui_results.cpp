@@ -32,7 +32,8 @@ using namespace tmsarch::ui;
 namespace {
 
 // 20 architectures with complexity factors 32..51 and objectives 1.70..1.89
-// (the ranges the default study gives), energies 2.0..3.9 kWh.
+// (the ranges the default study gives), energies 2.0..3.9 kWh, seasonal COPs
+// 2.00..2.95.
 StudyResult handMadeStudy(const Project& p) {
   StudyResult study;
   study.settings = p.study;
@@ -50,6 +51,8 @@ StudyResult handMadeStudy(const Project& p) {
       sr.ok = true;
       sr.energy_kWh = 2.0 + 0.1 * ((k * 7) % 20);
       sr.tHeat_s = 600;
+      sr.compressorEnergy_kWh = 1.0;
+      sr.meanCop = 2.0 + 0.05 * ((k * 11) % 20);  // 2.00..2.95
       r.scenarios.push_back(sr);
     }
     r.objective = 1.70 + 0.01 * ((k * 3) % 20);
@@ -114,6 +117,32 @@ class ResultsTest : public QObject {
     QVERIFY(hi > lo);
     QVERIFY2(fits(y->range(), lo, hi),
              qPrintable(QString("y %1..%2 for %3..%4").arg(y->range().lower).arg(y->range().upper).arg(lo).arg(hi)));
+
+    // A metric better higher: the best corner moves up, the front keeps the
+    // high values, and a metric without a direction is not offered.
+    const int cop = yChoice->findData(static_cast<int>(StudyMetric::SeasonalCop));
+    QVERIFY(cop >= 0);
+    QCOMPARE(yChoice->findData(static_cast<int>(StudyMetric::WeightedCabinHeat)), -1);
+    while (yChoice->currentIndex() != cop)
+      QTest::keyClick(yChoice, yChoice->currentIndex() < cop ? Qt::Key_Down : Qt::Key_Up);
+    QCOMPARE(chart->betterText(), QString("Lower is better on x, higher on y: the best architectures are top left"));
+    const std::vector<bool> copFront = paretoFrontOver(w.document()->project(), w.results()->architectures(),
+                                                       StudyMetric::ComplexityFactor, StudyMetric::SeasonalCop);
+    std::vector<int> expectedFront;
+    int best = 0;
+    for (int r = 0; r < w.results()->count(); ++r) {
+      if (copFront[static_cast<std::size_t>(r)]) expectedFront.push_back(r);
+      if (*w.results()->metric(r, StudyMetric::SeasonalCop) > *w.results()->metric(best, StudyMetric::SeasonalCop))
+        best = r;
+    }
+    QCOMPARE(chart->frontRows(), expectedFront);
+    // The simplest and the one with the highest COP are on it; neither
+    // would be both on a front that minimised the COP.
+    QVERIFY(copFront[0] && copFront[static_cast<std::size_t>(best)] && best != 0);
+    QVERIFY(*w.results()->metric(best, StudyMetric::SeasonalCop) > *w.results()->metric(0, StudyMetric::SeasonalCop));
+    const int energyAgain = yChoice->findData(static_cast<int>(StudyMetric::WeightedEnergy));
+    while (yChoice->currentIndex() != energyAgain)
+      QTest::keyClick(yChoice, yChoice->currentIndex() < energyAgain ? Qt::Key_Down : Qt::Key_Up);
 
     // Every point lies inside the axis rectangle and outside the legend.
     chart->plot()->replot();

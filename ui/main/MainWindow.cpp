@@ -145,6 +145,7 @@ MainWindow::MainWindow(QWidget* parent)
   right->setStretchFactor(0, 1);
   right->setStretchFactor(1, 1);
   auto* resultsSplitter = new QSplitter;
+  resultsSplitter->setObjectName(QStringLiteral("resultsSplitter"));
   resultsSplitter->addWidget(left);
   resultsSplitter->addWidget(right);
   resultsSplitter->setSizes({700, 700});

@@ -96,6 +96,7 @@ class MainWindow : public QMainWindow {
   ExplorePanel* explore() const { return explore_; }
   MetricBrushes* brushes() const { return brushes_; }
   ExplanationPanel* explanation() const { return explanation_; }
+  StudySettingsForm* studySettings() const { return settings_; }
   // The Pareto chart (with the explanation) and the parallel coordinates
   // share the lower left.
   QTabWidget* chartTabs() const { return chartTabs_; }

@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "ui/results/MetricBrushes.h"
@@ -33,7 +34,13 @@ ExplorePanel::ExplorePanel(StudyResults* results, MetricBrushes* brushes, Archit
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(bar);
-  layout->addWidget(view_, 1);
+  // Fourteen axes need about a thousand pixels: narrower, the view scrolls
+  // sideways rather than crush the titles.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(view_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  layout->addWidget(scroll, 1);
   connect(view_, &ParallelCoordinatesView::brushEdited, this, &ExplorePanel::brushEdited);
   connect(clear_, &QPushButton::clicked, this, [this] {
     if (!brushes_->active()) return;

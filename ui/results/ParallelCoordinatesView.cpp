@@ -13,7 +13,8 @@
 namespace tmsarch::ui {
 namespace {
 
-constexpr double kTitleHeight = 46;     // axis names, up to three lines
+constexpr double kTitleHeight = 64;     // axis names, up to five lines
+constexpr int kMinAxisSpacing_px = 76;  // a title of 10-12 characters a line
 constexpr double kEndLabelHeight = 16;  // the largest value above an axis, the smallest below
 constexpr double kBrushTextHeight = 34;
 constexpr double kGrab_px = 14;  // how far from an axis a press still brushes it
@@ -64,6 +65,14 @@ void ParallelCoordinatesView::recomputeRanges() {
     }
 }
 
+QSize ParallelCoordinatesView::minimumSizeHint() const {
+  return {static_cast<int>(axes_.size()) * kMinAxisSpacing_px, 260};
+}
+
+QSize ParallelCoordinatesView::sizeHint() const {
+  return {static_cast<int>(axes_.size()) * (kMinAxisSpacing_px + 14), 320};
+}
+
 double ParallelCoordinatesView::plotTop() const {
   return kTitleHeight + kEndLabelHeight;
 }
@@ -99,6 +108,18 @@ QString ParallelCoordinatesView::brushText(int axis) const {
   if (axis < 0 || axis >= static_cast<int>(axes_.size())) return {};
   const auto r = brushes_->range(axes_[static_cast<std::size_t>(axis)]);
   return r ? MetricBrushes::rangeText(*r) : QString();
+}
+
+QString ParallelCoordinatesView::axisTitle(int axis) const {
+  if (axis < 0 || axis >= static_cast<int>(axes_.size())) return {};
+  const StudyMetric m = axes_[static_cast<std::size_t>(axis)];
+  // Most metrics are better low; the exceptions say so where they are read.
+  switch (metricSense(m)) {
+    case MetricSense::Maximise: return tr("%1, higher is better").arg(metricNameWithUnit(m));
+    case MetricSense::Describe: return tr("%1, no better direction").arg(metricNameWithUnit(m));
+    case MetricSense::Minimise: break;
+  }
+  return metricNameWithUnit(m);
 }
 
 int ParallelCoordinatesView::axisNear(double x) const {
@@ -165,7 +186,7 @@ void ParallelCoordinatesView::paintEvent(QPaintEvent*) {
     p.drawLine(QPointF(x, plotTop()), QPointF(x, plotBottom()));
     p.setFont(small);
     p.drawText(QRectF(x - spacing / 2 + 2, 2, spacing - 4, kTitleHeight - 2),
-               Qt::AlignHCenter | Qt::AlignBottom | Qt::TextWordWrap, metricNameWithUnit(m));
+               Qt::AlignHCenter | Qt::AlignBottom | Qt::TextWordWrap, axisTitle(a));
     if (const auto range = axisRange(a)) {
       p.drawText(QRectF(x - spacing / 2, kTitleHeight, spacing, kEndLabelHeight), Qt::AlignCenter,
                  metricNumber(range->second));

@@ -13,7 +13,7 @@ class MetricBrushes;
 class StudyResults;
 
 // Every metric of the study on its own vertical axis, lower values at the
-// bottom (all are minimised), one polyline per architecture; the Pareto ones
+// bottom (a metric better higher says so in its title), one polyline per architecture; the Pareto ones
 // green, those outside the brushes faint (docs/method.md#exploring-the-metrics).
 // Dragging vertically on an axis brushes a range, dragging inside a brush
 // moves it, a click on the axis off the brush clears it. The brushed range is
@@ -36,8 +36,14 @@ class ParallelCoordinatesView : public QWidget {
   // Text under an axis: its brushed range with the unit, empty when none.
   QString brushText(int axis) const;
 
-  QSize sizeHint() const override { return {760, 300}; }
-  QSize minimumSizeHint() const override { return {420, 220}; }
+  // An axis title in words: the metric, its unit, and which way is better
+  // when that is not lower.
+  QString axisTitle(int axis) const;
+
+  // Wide enough that every axis title stays readable (the panel scrolls
+  // sideways when it is narrower).
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
 
  signals:
   void brushEdited();

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/results/MetricText.h"
 #include "ui/study/StudyResults.h"
 
 namespace tmsarch::ui {
@@ -18,19 +19,25 @@ enum GraphIndex { kAll = 0, kFront = 1, kSelected = 2, kCompared = 3 };
 constexpr double kPickRadius_px = 10;
 constexpr double kMargin = 0.08;  // of the data span, on each side of each axis
 
-QString metricText(StudyMetric m) {
-  const std::string_view label = metricLabel(m), unit = metricUnit(m);
-  QString text = QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
-  if (!unit.empty())
-    text += QStringLiteral(" [%1]").arg(QString::fromUtf8(unit.data(), static_cast<qsizetype>(unit.size())));
-  return text;
-}
-
 QComboBox* metricCombo(const QString& tip) {
   auto* combo = new QComboBox;
-  for (StudyMetric m : allMetrics()) combo->addItem(metricText(m), static_cast<int>(m));
+  for (StudyMetric m : paretoMetrics()) combo->addItem(metricNameWithUnit(m), static_cast<int>(m));
   combo->setToolTip(tip);
   return combo;
+}
+
+// Where the best architectures sit for the senses of the two axes.
+QString betterSentence(StudyMetric x, StudyMetric y) {
+  const bool xHigh = metricSense(x) == MetricSense::Maximise, yHigh = metricSense(y) == MetricSense::Maximise;
+  const QString corner = QStringLiteral("%1 %2").arg(yHigh ? ParetoChart::tr("top") : ParetoChart::tr("bottom"),
+                                                     xHigh ? ParetoChart::tr("right") : ParetoChart::tr("left"));
+  if (xHigh == yHigh)
+    return (xHigh ? ParetoChart::tr("Higher is better on both axes: the best architectures are %1")
+                  : ParetoChart::tr("Lower is better on both axes: the best architectures are %1"))
+        .arg(corner);
+  return (xHigh ? ParetoChart::tr("Higher is better on x, lower on y: the best architectures are %1")
+                : ParetoChart::tr("Lower is better on x, higher on y: the best architectures are %1"))
+      .arg(corner);
 }
 
 }  // namespace
@@ -39,8 +46,8 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
     : QWidget(parent),
       results_(results),
       selection_(selection),
-      xChoice_(metricCombo(tr("Metric on the horizontal axis (minimised)"))),
-      yChoice_(metricCombo(tr("Metric on the vertical axis (minimised)"))),
+      xChoice_(metricCombo(tr("Metric on the horizontal axis"))),
+      yChoice_(metricCombo(tr("Metric on the vertical axis"))),
       plot_(new QCustomPlot),
       hover_(new QLabel),
       fit_(new QPushButton(tr("&Fit"))),
@@ -98,7 +105,7 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
   plot_->plotLayout()->setRowStretchFactor(1, 0.001);
   // Every metric is minimised; say so above the data, where the eye starts.
   plot_->plotLayout()->insertRow(0);
-  better_ = new QCPTextElement(plot_, tr("Lower is better on both axes: the best architectures are bottom left"),
+  better_ = new QCPTextElement(plot_, betterSentence(StudyMetric::ComplexityFactor, StudyMetric::Objective),
                                QFont(font().family(), 8));
   better_->setTextColor(QColor(0x44, 0x44, 0x44));
   plot_->plotLayout()->addElement(0, 0, better_);
@@ -164,8 +171,9 @@ void ParetoChart::rebuild() {
       if (const ArchitectureResult* r = results_->at(p.row); r && r->robustness && r->robustness->p5)
         marks.push_back({p.row, p.x, p.y, *r->robustness->p5, *r->robustness->p95, r->robustness->probability});
   robust_.show(marks);
-  plot_->xAxis->setLabel(metricText(mx));
-  plot_->yAxis->setLabel(metricText(my));
+  plot_->xAxis->setLabel(metricNameWithUnit(mx));
+  plot_->yAxis->setLabel(metricNameWithUnit(my));
+  better_->setText(betterSentence(mx, my));
   fitToData();
   if (!points_.empty())
     hover_->setText(tr("%1 architecture(s), %2 on the front: hover a point to name it, click to select it, "

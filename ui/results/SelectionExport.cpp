@@ -27,7 +27,11 @@ QString selectionCsv(const StudyResults& results, const std::vector<int>& rows) 
   QStringList header{QStringLiteral("id"), QStringLiteral("verified"), QStringLiteral("pareto")};
   for (StudyMetric m : allMetrics()) {
     QString key = fromView(metricKey(m));
-    if (!metricUnit(m).empty()) key += QLatin1Char('_') + fromView(metricUnit(m));
+    // The results files' spelling of a unit in a key: weighted_energy_kWh,
+    // weighted_coolant_waste_Lpm.
+    QString unit = fromView(metricUnit(m));
+    unit.replace(QStringLiteral("L/min"), QStringLiteral("Lpm"));
+    if (!unit.isEmpty()) key += QLatin1Char('_') + unit;
     header << key;
   }
   QString out = header.join(QLatin1Char(',')) + QLatin1Char('\n');

@@ -2,7 +2,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
 #include <QSpinBox>
 
 #include "core/model/ProjectSchema.h"
@@ -41,15 +44,49 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
   uncertaintySeed_->setToolTip(tr("Seed of the parameter samples; same seed, same samples"));
   for (QSpinBox* s : {sequences_, seed_, threads_, uncertaintySamples_, uncertaintySeed_})
     s->setKeyboardTracking(false);
-  auto* form = new QFormLayout(this);
+  // Two groups side by side, so that the page still fits a 700-pixel screen
+  // with the progress panel below.
+  auto* search = new QGroupBox(tr("Architectures"));
+  auto* form = new QFormLayout(search);
   form->addRow(tr("&Sequences"), sequences_);
   form->addRow(tr("S&eed"), seed_);
   form->addRow(tr("&Policy"), policy_);
   form->addRow(exhaustive_);
   form->addRow(tr("&Threads"), threads_);
   form->addRow(multiway_);
-  form->addRow(tr("&Robust-front samples"), uncertaintySamples_);
-  form->addRow(tr("Sample see&d"), uncertaintySeed_);
+  auto* robust = new QGroupBox(tr("Robust front"));
+  auto* robustForm = new QFormLayout(robust);
+  robustForm->addRow(tr("&Robust-front samples"), uncertaintySamples_);
+  robustForm->addRow(tr("Sample see&d"), uncertaintySeed_);
+  auto* columns = new QHBoxLayout(this);
+  columns->setContentsMargins(0, 0, 0, 0);
+  columns->addWidget(search, 1);
+  columns->addWidget(robust, 1);
+  // The spreads in percent: a spread s draws the parameter from [1 - s, 1 + s]
+  // of its value; below 100 % so that every drawn value stays positive.
+  const QString spreadLabels[] = {tr("Spread of &UAs"), tr("Spread of &masses"), tr("Spread of heat &capacities"),
+                                  tr("Spread of pump &heads"), tr("Spread of heat-pump &efficiency")};
+  const QString spreadEdits[] = {tr("Change UA spread"), tr("Change mass spread"), tr("Change heat-capacity spread"),
+                                 tr("Change pump-head spread"), tr("Change heat-pump efficiency spread")};
+  static_assert(std::size(schema::kSpreadFields) == 5, "a label per spread");
+  for (std::size_t i = 0; i < std::size(schema::kSpreadFields); ++i) {
+    const auto& field = schema::kSpreadFields[i];
+    auto* edit = new QDoubleSpinBox;
+    edit->setRange(100 * field.min, 99.9);
+    edit->setDecimals(1);
+    edit->setSingleStep(1);
+    edit->setSuffix(QStringLiteral(" %"));
+    edit->setKeyboardTracking(false);
+    edit->setToolTip(
+        tr("Relative spread of the robust front's samples: each sample multiplies every such parameter "
+           "by a factor drawn uniformly within plus or minus this share (0 to 99.9 %)"));
+    robustForm->addRow(spreadLabels[i], edit);
+    spreads_.push_back(edit);
+    connect(edit, &QDoubleSpinBox::valueChanged, this, [this, i, what = spreadEdits[i]](double percent) {
+      document_->edit(what,
+                      [&](Project& p) { p.uncertainty.spreads.*(schema::kSpreadFields[i].member) = percent / 100; });
+    });
+  }
 
   auto edit = [this](const QString& what, auto change) { document_->edit(what, [&](Project& p) { change(p.study); }); };
   connect(sequences_, &QSpinBox::valueChanged, this,
@@ -93,6 +130,10 @@ void StudySettingsForm::refresh() {
   const UncertaintySettings& u = document_->project().uncertainty;
   uncertaintySamples_->setValue(u.samples);
   uncertaintySeed_->setValue(static_cast<int>(std::min<std::uint64_t>(u.seed, 1u << 30)));
+  for (std::size_t i = 0; i < spreads_.size(); ++i) {
+    const QSignalBlocker block(spreads_[i]);
+    spreads_[i]->setValue(100 * (u.spreads.*(schema::kSpreadFields[i].member)));
+  }
 }
 
 }  // namespace tmsarch::ui

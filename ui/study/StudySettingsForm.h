@@ -2,8 +2,11 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QSpinBox;
 
 namespace tmsarch::ui {
@@ -12,12 +15,14 @@ class ProjectDocument;
 
 // The study settings of the project (docs/method.md#enumeration, docs/method.md#files): sampled sequences,
 // seed, branching policy, exhaustive search, threads and the robust front's
-// parameter samples (docs/method.md#robust-front).
+// parameter samples, seed and relative spreads (docs/method.md#robust-front).
 class StudySettingsForm : public QWidget {
   Q_OBJECT
  public:
   explicit StudySettingsForm(ProjectDocument* document, QWidget* parent = nullptr);
   QSpinBox* uncertaintySamplesEdit() const { return uncertaintySamples_; }
+  // One field per spread, in the order of schema::kSpreadFields, in percent.
+  const std::vector<QDoubleSpinBox*>& spreadEdits() const { return spreads_; }
 
  private:
   void refresh();
@@ -31,6 +36,7 @@ class StudySettingsForm : public QWidget {
   QCheckBox* multiway_;
   QSpinBox* uncertaintySamples_;
   QSpinBox* uncertaintySeed_;
+  std::vector<QDoubleSpinBox*> spreads_;
 };
 
 }  // namespace tmsarch::ui
