@@ -242,17 +242,25 @@ FrontExplanation explainSet(FeatureTable table, std::vector<bool> inSet, const E
   return e;
 }
 
-FrontExplanation explainFront(const Project& project, const StudyResult& study, const ExplainOptions& options,
-                              const std::vector<std::string>& set) {
-  FeatureTable table = architectureFeatures(project, study);
-  std::vector<bool> inSet;
+ExplanationInput explanationInput(const Project& project, const StudyResult& study,
+                                  const std::vector<std::string>& set) {
+  ExplanationInput in;
+  in.table = architectureFeatures(project, study);
   for (const ArchitectureResult& r : study.architectures)
-    if (r.verified) inSet.push_back(set.empty() ? r.pareto : std::find(set.begin(), set.end(), r.arch.id) != set.end());
+    if (r.verified)
+      in.inSet.push_back(set.empty() ? r.pareto : std::find(set.begin(), set.end(), r.arch.id) != set.end());
   for (const std::string& id : set)
-    if (std::find(table.architectures.begin(), table.architectures.end(), id) == table.architectures.end())
+    if (std::find(in.table.architectures.begin(), in.table.architectures.end(), id) == in.table.architectures.end())
       throw InputError(Diagnostic{"--set", "", "architecture " + id + " is not a verified architecture of this study",
                                   "name ids from results.json whose \"verified\" is true"});
-  return explainSet(std::move(table), std::move(inSet), options, set.empty() ? "Pareto" : "chosen");
+  in.setName = set.empty() ? "Pareto" : "chosen";
+  return in;
+}
+
+FrontExplanation explainFront(const Project& project, const StudyResult& study, const ExplainOptions& options,
+                              const std::vector<std::string>& set) {
+  ExplanationInput in = explanationInput(project, study, set);
+  return explainSet(std::move(in.table), std::move(in.inSet), options, std::move(in.setName));
 }
 
 std::string conditionText(const FeatureTable& table, const RuleCondition& c) {

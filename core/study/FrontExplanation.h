@@ -79,9 +79,22 @@ struct FrontExplanation {
 FrontExplanation explainSet(FeatureTable table, std::vector<bool> inSet, const ExplainOptions& options = {},
                             std::string setName = "Pareto");
 
-// The front of a finished study (ArchitectureResult::pareto) against the
-// other verified architectures, or `set` (architecture ids) when not empty.
+// What explainSet learns from, taken from a finished study: the feature
+// table of its verified architectures and which of them are in the set — the
+// front (ArchitectureResult::pareto), or `set` (architecture ids) when not
+// empty. Cheap next to explainSet, and a copy of plain data, so that a GUI can
+// take it from its results and learn on a worker thread.
 // Throws InputError for an id in `set` that is not a verified architecture.
+struct ExplanationInput {
+  FeatureTable table;
+  std::vector<bool> inSet;
+  std::string setName;  // "Pareto" or "chosen"
+};
+ExplanationInput explanationInput(const Project& project, const StudyResult& study,
+                                  const std::vector<std::string>& set = {});
+
+// explainSet over explanationInput: the front of a finished study against the
+// other verified architectures, or `set` when not empty.
 FrontExplanation explainFront(const Project& project, const StudyResult& study, const ExplainOptions& options = {},
                               const std::vector<std::string>& set = {});
 

@@ -375,6 +375,14 @@ class ExploreTest : public QObject {
 
   void theExplanationBesideTheChartExplainsParetoThenBrushedSet() {
     ExplanationPanel* panel = window_->explanation();
+    // It is learnt on a worker thread: a refresh returns before it is known.
+    panel->refresh();
+    QVERIFY(panel->isPending());
+    QVERIFY(!panel->explanation());
+    QVERIFY(panel->summary()->text().startsWith(QStringLiteral("Learning what sets the Pareto architectures apart")));
+    // A second refresh while it learns learns once more after, not twice at once.
+    panel->refresh();
+    QTRY_VERIFY(!panel->isPending());
     QVERIFY(panel->explanation());
     // The same explanation as the report and tmsarch-cli explain.
     const FrontExplanation pareto = explainFront(project_, study_);

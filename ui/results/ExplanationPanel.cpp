@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
+#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -54,6 +55,15 @@ QString percent(double share) {
 
 }  // namespace
 
+// What the worker thread learns from and what it returns; the GUI thread
+// reads the result only after the thread has finished.
+struct ExplanationPanel::Job {
+  ExplanationInput input;
+  bool brushed = false;
+  FrontExplanation result;
+  std::string error;
+};
+
 ExplanationPanel::ExplanationPanel(StudyResults* results, MetricBrushes* brushes, QWidget* parent)
     : QWidget(parent),
       results_(results),
@@ -90,14 +100,22 @@ ExplanationPanel::ExplanationPanel(StudyResults* results, MetricBrushes* brushes
   refresh();
 }
 
-ExplanationPanel::~ExplanationPanel() = default;
+ExplanationPanel::~ExplanationPanel() {
+  // The job is bounded (one tree and its folds): waiting is short, and the
+  // thread never outlives what it reports to.
+  if (worker_) worker_->wait();
+}
 
 bool ExplanationPanel::isPending() const {
-  return pending_->isActive();
+  return pending_->isActive() || worker_ != nullptr;
 }
 
 void ExplanationPanel::refresh() {
   pending_->stop();
+  if (worker_) {
+    again_ = true;  // the running job learns from what has just changed
+    return;
+  }
   explanation_.reset();
   rules_->clear();
   rules_->setRowCount(0);
@@ -121,21 +139,57 @@ void ExplanationPanel::refresh() {
     summary_->setText(tr("No verified architecture lies in every brushed range: widen or clear a brush."));
     return;
   }
-  FrontExplanation e;
+  auto job = std::make_shared<Job>();
   try {
-    e = explainFront(results_->project(), *study, {}, set);
+    job->input = explanationInput(results_->project(), *study, set);
   } catch (const InputError& error) {
     title_->setText(tr("<b>Explaining the front</b>"));
     summary_->setText(QString::fromStdString(formatDiagnostics(error.diagnostics())));
     return;
   }
-  if (!set.empty()) e.setName = "brushed";
-  title_->setText(set.empty() ? tr("<b>Explaining the Pareto set</b> (%1 of %2 verified architectures)")
-                                    .arg(e.inCount)
-                                    .arg(e.inCount + e.outCount)
-                              : tr("<b>Explaining the brushed set</b> (%1 of %2 verified architectures)")
-                                    .arg(e.inCount)
-                                    .arg(e.inCount + e.outCount));
+  job->brushed = !set.empty();
+  title_->setText(job->brushed ? tr("<b>Explaining the brushed set</b>") : tr("<b>Explaining the Pareto set</b>"));
+  summary_->setText(
+      tr("Learning what sets the %1 architectures apart…").arg(job->brushed ? tr("brushed") : tr("Pareto")));
+  job_ = job;
+  worker_.reset(QThread::create([job] {
+    try {
+      ExplanationInput& in = job->input;
+      job->result = explainSet(std::move(in.table), std::move(in.inSet), {}, std::move(in.setName));
+    } catch (const std::exception& error) {
+      job->error = error.what();
+    }
+  }));
+  connect(worker_.get(), &QThread::finished, this, &ExplanationPanel::learnt);
+  worker_->start(QThread::LowPriority);
+}
+
+void ExplanationPanel::learnt() {
+  worker_->wait();
+  worker_.reset();
+  std::shared_ptr<Job> job = std::move(job_);
+  if (again_) {
+    again_ = false;
+    refresh();  // what it learnt is of results or brushes that have changed since
+    return;
+  }
+  display(*job);
+}
+
+void ExplanationPanel::display(Job& job) {
+  if (!job.error.empty()) {
+    summary_->setText(tr("The explanation could not be learnt: %1").arg(QString::fromStdString(job.error)));
+    return;
+  }
+  FrontExplanation e = std::move(job.result);
+  const bool brushed = job.brushed;
+  if (brushed) e.setName = "brushed";
+  title_->setText(!brushed ? tr("<b>Explaining the Pareto set</b> (%1 of %2 verified architectures)")
+                                 .arg(e.inCount)
+                                 .arg(e.inCount + e.outCount)
+                           : tr("<b>Explaining the brushed set</b> (%1 of %2 verified architectures)")
+                                 .arg(e.inCount)
+                                 .arg(e.inCount + e.outCount));
   QString text = QString::fromStdString(shareSentence(e));
   text[0] = text[0].toUpper();  // "brushed architectures share: ..." starts a paragraph
   if (const std::string common = commonSentence(e); !common.empty())
