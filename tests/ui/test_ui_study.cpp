@@ -268,11 +268,30 @@ class StudyTest : public QObject {
     series->scenarioChoice()->setCurrentIndex(1);  // the dynamic test
     const QString idA = QString::fromStdString(w.results()->at(a)->arch.id);
     const QString idB = QString::fromStdString(w.results()->at(b)->arch.id);
-    QVERIFY(series->graphNames().contains("cabin (" + idA + ")"));
-    QVERIFY(series->graphNames().contains("compressor (" + idA + ")"));
+    // Alone, the curves are named without the architecture (the line under
+    // the plots names it), and the legend takes one row at this width.
+    QVERIFY(series->graphNames().contains("cabin"));
+    QVERIFY(series->graphNames().contains("compressor"));
     QVERIFY(series->modeBandCount() >= 1);
+    const QSize size = w.size();
+    w.resize(1280, 800);
+    QTest::qWait(50);
+    series->plot()->replot();
+    QVERIFY2(series->plot()->legend->rowCount() == 1,
+             qPrintable(QString("%1 rows of %2 columns in %3 px")
+                            .arg(series->plot()->legend->rowCount())
+                            .arg(series->plot()->legend->columnCount())
+                            .arg(series->plot()->width())));
+    QVERIFY(series->plot()->legend->outerRect().bottom() <= series->plot()->height());
     series->compareChoice()->setCurrentIndex(series->compareChoice()->findData(b));
+    QVERIFY(series->graphNames().contains("cabin (" + idA + ")"));
     QVERIFY(series->graphNames().contains("battery (" + idB + ")"));
+    // Every entry of the longer legend is inside the plot widget.
+    series->plot()->replot();
+    for (int i = 0; i < series->plot()->legend->itemCount(); ++i)
+      if (const QCPAbstractLegendItem* item = series->plot()->legend->item(i))
+        QVERIFY(series->plot()->rect().contains(item->outerRect()));
+    w.resize(size);
     QCOMPARE(w.selection()->compare(), b);
     // The legend has a row of its own under the plots, never over a curve.
     QCOMPARE(series->plot()->legend->layout(), series->plot()->plotLayout());

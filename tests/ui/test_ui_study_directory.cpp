@@ -191,7 +191,7 @@ class StudyDirectoryTest : public QObject {
           QStringLiteral("%1/timeseries/%2_%3.csv").arg(studyDir_, QString::fromStdString(id), scenario);
       const QVector<double> cabin = csvColumn(csv, "T_cabin_C");
       QVERIFY2(cabin.size() > 10, qPrintable(csv));
-      QCPGraph* g = graphNamed(series->plot(), "cabin (" + QString::fromStdString(id) + ")");
+      QCPGraph* g = graphNamed(series->plot(), "cabin");  // alone: no architecture in the name
       QVERIFY2(g, qPrintable(series->graphNames().join(", ")));
       QCOMPARE(g->dataCount(), static_cast<int>(cabin.size()));
       for (int i = 0; i < cabin.size(); i += 7) QCOMPARE(g->data()->at(i)->value, cabin[i]);

@@ -112,9 +112,9 @@ TimeSeriesPanel::TimeSeriesPanel(StudyResults* results, ArchitectureSelection* s
   layout->addLayout(bar);
   layout->addWidget(plot_, 1);
   layout->addWidget(message_);
-  // Low enough that both plots and the time axis's label fit the results
-  // tab's lower right at 1280x800 without scrolling.
-  plot_->setMinimumSize(300, 250);
+  // Low enough that both plots, the time axis's label and the one-row legend
+  // fit the results tab's lower right at 1280x800 without scrolling.
+  plot_->setMinimumSize(300, 225);
 
   // Temperatures above, compressor power below, sharing the time axis.
   plot_->axisRect()->axis(QCPAxis::atLeft)->setLabel(tr("temperature [°C]"));
@@ -135,9 +135,14 @@ TimeSeriesPanel::TimeSeriesPanel(StudyResults* results, ArchitectureSelection* s
   plot_->axisRect()->insetLayout()->take(plot_->legend);
   plot_->plotLayout()->addElement(2, 0, plot_->legend);
   plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
-  plot_->legend->setWrap(4);
+  plot_->legend->setWrap(4);  // until fitLegend knows the entries and the width
   plot_->plotLayout()->setRowStretchFactor(2, 0.001);
   plot_->legend->setMargins(QMargins(4, 2, 4, 2));
+  // A short line sample is enough to tell the curves apart, and leaves room
+  // for the eight entries of a view in one row at 1280 pixels.
+  plot_->legend->setIconSize(14, 8);
+  plot_->legend->setIconTextPadding(3);
+  plot_->legend->setColumnSpacing(4);
   connect(signals_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
 
   connect(scenario_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
@@ -259,25 +264,52 @@ void TimeSeriesPanel::redraw() {
         tr("%1 failed in %2: %3")
             .arg(QString::fromStdString(r->arch.id), scenario_->currentText(), QString::fromStdString(main->error)));
   } else {
-    plotSeries(main->series, QStringLiteral(" (%1)").arg(QString::fromStdString(r->arch.id)), false, true);
+    // Alone, the curves need no architecture in their names (the line below
+    // names it) and the legend fits a row; beside another they do.
+    const ArchitectureResult* other = results_->at(selection_->compare());
+    const ScenarioResult* second = other != r ? seriesOf(other) : nullptr;
+    const bool comparing = second && second->ok;
+    plotSeries(main->series, comparing ? QStringLiteral(" (%1)").arg(QString::fromStdString(r->arch.id)) : QString(),
+               false, true);
     QString text = tr("%1: energy %2 kWh, ΔT cabin %3 K, ΔT battery %4 K, t_heat %5")
                        .arg(QString::fromStdString(r->arch.id))
                        .arg(main->energy_kWh, 0, 'f', 3)
                        .arg(main->deltaT_cabin_K, 0, 'f', 1)
                        .arg(main->deltaT_battery_K, 0, 'f', 1)
                        .arg(main->tHeat_s ? tr("%1 s").arg(*main->tHeat_s, 0, 'f', 0) : tr("not reached"));
-    const ArchitectureResult* other = results_->at(selection_->compare());
-    if (const ScenarioResult* second = other != r ? seriesOf(other) : nullptr; second && second->ok) {
+    if (comparing) {
       plotSeries(second->series, QStringLiteral(" (%1)").arg(QString::fromStdString(other->arch.id)), true, false);
       text += tr("; %1: energy %2 kWh").arg(QString::fromStdString(other->arch.id)).arg(second->energy_kWh, 0, 'f', 3);
     }
     message_->setText(text);
   }
+  fitLegend();
   plot_->rescaleAxes();
   powerRect_->axis(QCPAxis::atLeft)->rescale();
   for (int g = 0; g < plot_->graphCount(); ++g)
     if (plot_->graph(g)->valueAxis() == powerRect_->axis(QCPAxis::atLeft)) plot_->graph(g)->rescaleAxes(true);
   plot_->replot();
+}
+
+void TimeSeriesPanel::fitLegend() {
+  QCPLegend* legend = plot_->legend;
+  int widest = 0;
+  for (int i = 0; i < legend->itemCount(); ++i)  // the grid's cells: the last row may have empty ones
+    if (const QCPAbstractLegendItem* item = legend->item(i))
+      widest = std::max(widest, item->minimumOuterSizeHint().width());
+  const QMargins m = legend->margins();
+  const int room = plot_->width() - m.left() - m.right() - 8;
+  const int columns = std::max(1, (room + legend->columnSpacing()) / std::max(1, widest + legend->columnSpacing()));
+  if (columns == legend->wrap()) return;
+  legend->setWrap(columns);
+  legend->setFillOrder(QCPLegend::foColumnsFirst, true);  // places the entries anew
+}
+
+void TimeSeriesPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const int before = plot_->legend->wrap();
+  fitLegend();
+  if (plot_->legend->wrap() != before) plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 }  // namespace tmsarch::ui

@@ -33,10 +33,17 @@ class TimeSeriesPanel : public QWidget {
   QComboBox* signalChoice() const { return signals_; }
   QCustomPlot* plot() const { return plot_; }
   int modeBandCount() const { return modeBands_; }
-  // Names of the graphs drawn ("cabin", "battery", ... with " (arch-002)" for the overlay).
+  // Names of the graphs drawn ("cabin", "battery", ...; with a comparison
+  // each carries its architecture: "cabin (arch-001)", "cabin (arch-002)").
   QStringList graphNames() const;
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  // As many legend columns as the widest entry allows in the plot's width,
+  // so that the legend takes as few rows as it can.
+  void fitLegend();
   void fillChoices();
   void redraw();
   void plotSeries(const TimeSeries& series, const QString& suffix, bool dashed, bool bands);
