@@ -116,10 +116,18 @@ std::string projectDigest(const Project& project) {
 // simulated again. A screened study writes an architecture's screening
 // scenarios first and, when it goes on, every scenario; the fullest record
 // is kept (the study takes what fits the stage, docs/method.md#screening).
-std::map<std::string, std::vector<ScenarioResult>> journalRuns(StudyJournal::Contents& contents,
-                                                               const Project& project) {
+// Robust-front records (StudyJournal::sampleRecordId) go to `samples`, by
+// architecture and sample; the study checks that they are its objective
+// scenarios.
+using SampleRuns = std::map<std::pair<std::string, int>, std::vector<ScenarioResult>>;
+std::map<std::string, std::vector<ScenarioResult>> journalRuns(StudyJournal::Contents& contents, const Project& project,
+                                                               SampleRuns* samples) {
   std::map<std::string, std::vector<ScenarioResult>> runs;
   for (DecodedArchitectureRuns& record : contents.records) {
+    if (const auto sample = StudyJournal::parseSampleRecordId(record.archId)) {
+      (*samples)[{sample->archId, sample->sample}] = std::move(record.runs);
+      continue;
+    }
     std::size_t next = 0;
     bool matches = !record.runs.empty();
     for (std::size_t s = 0; matches && s < record.runs.size(); ++s) {
@@ -312,6 +320,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   // resumed run has it already); the run's record and journal go in first.
   std::optional<StudyJournal> journal;
   std::map<std::string, std::vector<ScenarioResult>> finished;
+  SampleRuns finishedSamples;
   try {
     if (hooks.writeOutputs && !resuming) {
       dir.emplace(*cl.value("--out"));
@@ -321,9 +330,11 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
       checkResumeRecord(dir->staging(), *project, dir->target());
       const std::string file = (std::filesystem::path(dir->staging()) / kJournalFile).string();
       StudyJournal::Contents contents = StudyJournal::read(file);
-      finished = journalRuns(contents, *project);
+      finished = journalRuns(contents, *project, &finishedSamples);
       journal.emplace(file, contents.validBytes);
-      err << "resume: " << finished.size() << " architectures already simulated\n";
+      err << "resume: " << finished.size() << " architectures already simulated";
+      if (!finishedSamples.empty()) err << ", " << finishedSamples.size() << " robust-front runs";
+      err << "\n";
     }
     if (dir) prepareTimeSeriesFolder(dir->staging());
   } catch (const InputError& e) {
@@ -335,6 +346,13 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     options.previousRuns = [&finished](const ArchitectureResult& r) -> std::optional<std::vector<ScenarioResult>> {
       auto it = finished.find(r.arch.id);
       if (it == finished.end()) return std::nullopt;
+      return std::move(it->second);
+    };
+  if (!finishedSamples.empty())
+    options.previousSampleRuns = [&finishedSamples](const std::string& id,
+                                                    int sample) -> std::optional<std::vector<ScenarioResult>> {
+      auto it = finishedSamples.find({id, sample});
+      if (it == finishedSamples.end()) return std::nullopt;
       return std::move(it->second);
     };
 
@@ -351,6 +369,15 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
       if (!r.verified || interrupt.interrupted() || !journalError.empty()) return;
       try {
         journal->append(r.arch.id, r.scenarios);
+      } catch (const InputError& e) {
+        journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());
+      }
+    };
+  if (journal)
+    callbacks.sampleDone = [&](const std::string& id, int sample, const std::vector<ScenarioResult>& runs) {
+      if (interrupt.interrupted() || !journalError.empty()) return;
+      try {
+        journal->append(StudyJournal::sampleRecordId(id, sample), runs);
       } catch (const InputError& e) {
         journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());
       }

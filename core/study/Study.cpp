@@ -100,6 +100,11 @@ class Reporter {
     std::lock_guard lock(mutex_);
     callbacks_.architectureDone(result);
   }
+  void sampleDone(const std::string& archId, int sample, const std::vector<ScenarioResult>& runs) {
+    if (!callbacks_.sampleDone) return;
+    std::lock_guard lock(mutex_);
+    callbacks_.sampleDone(archId, sample, runs);
+  }
   ProgressCallback forward() const {
     return [this](const ProgressReport& r) {
       if (!callbacks_.progress) return;
@@ -332,7 +337,8 @@ void computeObjectiveAndFront(const Project& project, StudyResult& study) {
 // order, after every result is stored.
 void runRobustFront(const StudyStages& stages, const Project& project, StudyResult& study,
                     const std::vector<CycleSource>& cycles, const std::vector<int>& sourceOfScenario,
-                    Reporter& reporter, SimulationBackend& backend, const CancelFlag* cancel) {
+                    const StudyOptions& options, Reporter& reporter, SimulationBackend& backend,
+                    const CancelFlag* cancel) {
   const int samples = study.uncertainty.samples;
   Project nominal = project;
   nominal.uncertainty = study.uncertainty;
@@ -344,15 +350,32 @@ void runRobustFront(const StudyStages& stages, const Project& project, StudyResu
     const ArchitectureResult& r = study.architectures[a];
     if (r.verified && (study.settings.screen <= 0 || r.stage == StudyStage::Full)) candidates.push_back(a);
   }
-  std::vector<std::size_t> tasks;
-  for (int k = 0; k < samples; ++k)
-    for (std::size_t a : candidates) tasks.push_back(static_cast<std::size_t>(k) * archCount + a);
   const std::vector<std::size_t> which = objectiveScenarioIndices(project);
   std::vector<std::vector<std::optional<ObjectiveTerms>>> terms(samples,
                                                                 std::vector<std::optional<ObjectiveTerms>>(archCount));
-  std::atomic<std::int64_t> simulated{0};
-  const auto taskCount = static_cast<std::int64_t>(tasks.size());
-  reporter.progress("robust", 0, taskCount);
+  // A resumed run takes what an earlier run simulated when it is exactly the
+  // objective scenarios; the rest are tasks.
+  auto isObjectiveRuns = [&](const std::vector<ScenarioResult>& runs) {
+    if (runs.size() != which.size()) return false;
+    for (std::size_t i = 0; i < which.size(); ++i)
+      if (runs[i].scenario != project.scenarios[which[i]].name) return false;
+    return true;
+  };
+  std::vector<std::size_t> tasks;
+  std::int64_t resumed = 0;
+  for (int k = 0; k < samples; ++k)
+    for (std::size_t a : candidates) {
+      if (options.previousSampleRuns)
+        if (auto runs = options.previousSampleRuns(study.architectures[a].arch.id, k); runs && isObjectiveRuns(*runs)) {
+          terms[k][a] = objectiveTerms(project, study.objective, *runs);
+          ++resumed;
+          continue;
+        }
+      tasks.push_back(static_cast<std::size_t>(k) * archCount + a);
+    }
+  std::atomic<std::int64_t> simulated{resumed};
+  const auto taskCount = static_cast<std::int64_t>(tasks.size()) + resumed;
+  reporter.progress("robust", resumed, taskCount);
   SimulateArchitecture simulateOne = [&](std::size_t task) {
     const Project& sampled = perturbed[task / archCount];
     const Architecture& arch = study.architectures[task % archCount].arch;
@@ -389,6 +412,9 @@ void runRobustFront(const StudyStages& stages, const Project& project, StudyResu
   };
   StoreArchitecture store = [&](std::size_t task, std::vector<ScenarioResult>&& runs) {
     terms[task / archCount][task % archCount] = objectiveTerms(project, study.objective, runs);
+    // Runs of a cancelled study may be cut short: they are not final.
+    if (!cancelled(cancel))
+      reporter.sampleDone(study.architectures[task % archCount].arch.id, static_cast<int>(task / archCount), runs);
   };
   backend.run(tasks, simulateOne, store, cancel);
   if (cancelled(cancel)) {
@@ -569,7 +595,7 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   // 5. The robust front over the parameter samples (docs/method.md#robust-front).
   if (study.uncertainty.samples > 0 && !study.cancelled) {
     start = Clock::now();
-    runRobustFront(stages, project, study, cycles, sourceOfScenario, reporter, backend, cancel);
+    runRobustFront(stages, project, study, cycles, sourceOfScenario, options, reporter, backend, cancel);
     study.timings.push_back({"robust", secondsSince(start)});
   }
   return study;

@@ -53,6 +53,12 @@ struct StudyOptions {
   // not simulated and not reported through StudyCallbacks::architectureDone
   // again.
   std::function<std::optional<std::vector<ScenarioResult>>(const ArchitectureResult&)> previousRuns;
+  // The same for the robust front (docs/method.md#robust-front): the
+  // objective scenarios an earlier run already simulated for an
+  // architecture in parameter sample `sample` (nullopt: simulate them).
+  // Asked once per candidate and sample; runs taken from here are not
+  // reported through StudyCallbacks::sampleDone again.
+  std::function<std::optional<std::vector<ScenarioResult>>(const std::string& archId, int sample)> previousSampleRuns;
   // Where each run's time series goes as soon as it is simulated (the CLI:
   // DIR/timeseries), before the architecture is reported done. When set,
   // the study keeps no series: its results hold metrics only, so memory does
@@ -129,6 +135,11 @@ struct StudyCallbacks {
   // and again, with every scenario, for an architecture that went on. The objective and the Pareto flag are not known
   // yet then; the final values are in StudyResult. A GUI marshals it to its own thread.
   std::function<void(const ArchitectureResult&)> architectureDone;
+  // Called once per candidate and parameter sample of the robust front when
+  // its objective scenarios (metrics only, no series) have run; from a worker
+  // thread, never concurrently with itself or architectureDone. What a
+  // journal keeps so that a resumed run does not simulate them again.
+  std::function<void(const std::string& archId, int sample, const std::vector<ScenarioResult>& runs)> sampleDone;
 };
 
 // Enumerate -> place valves -> verify -> simulate every verified

@@ -100,4 +100,18 @@ void StudyJournal::append(const std::string& archId, const std::vector<ScenarioR
   }
 }
 
+std::string StudyJournal::sampleRecordId(const std::string& archId, int sample) {
+  return archId + "@sample-" + std::to_string(sample);
+}
+
+std::optional<StudyJournal::SampleRecord> StudyJournal::parseSampleRecordId(std::string_view id) {
+  constexpr std::string_view kMark = "@sample-";
+  const std::size_t at = id.find(kMark);
+  if (at == std::string_view::npos || at == 0) return std::nullopt;
+  const std::string_view digits = id.substr(at + kMark.size());
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string_view::npos)
+    return std::nullopt;
+  return SampleRecord{std::string(id.substr(0, at)), std::stoi(std::string(digits))};
+}
+
 }  // namespace tmsarch

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,16 @@ class StudyJournal {
   void append(const std::string& archId, const std::vector<ScenarioResult>& runs);
 
   static std::uint64_t checksum(std::string_view bytes);
+
+  // A robust-front record (docs/method.md#robust-front) carries the
+  // objective runs of one architecture in one parameter sample under the id
+  // "<architecture>@sample-<k>"; '@' never occurs in an architecture id.
+  static std::string sampleRecordId(const std::string& archId, int sample);
+  struct SampleRecord {
+    std::string archId;
+    int sample = 0;
+  };
+  static std::optional<SampleRecord> parseSampleRecordId(std::string_view id);
 
  private:
   std::string path_;

@@ -102,6 +102,50 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultsWithoutRedoingFinishedWork
         << e.path().filename();
 }
 
+// Occurrences of `what` in the journal's bytes.
+int journalCount(const std::string& staging, const std::string& what) {
+  const std::string bytes = readText(staging + "/journal.bin");
+  int n = 0;
+  for (auto at = bytes.find(what); at != std::string::npos; at = bytes.find(what, at + what.size())) ++n;
+  return n;
+}
+
+TEST(Resume, KilledRobustFrontResumesWithoutRedoingTheSamplesItFinished) {
+  ScratchFolder scratch;
+  auto args = [](const std::string& out) {
+    std::vector<std::string> a = resumableArgs(out);
+    a.insert(a.end(), {"--uncertainty", "20", "--timeseries", "none"});
+    return a;
+  };
+  const Finished whole = runCli(args(scratch / "whole"));
+  ASSERT_LE(whole.code, 1) << whole.err;
+
+  const std::string dir = scratch / "cut";
+  std::string staging;
+  {
+    ChildProcess child(args(dir));
+    // Kill once the robust front has journalled a few of its runs.
+    for (int i = 0; i < 6000 && child.running(); ++i) {
+      staging = stagingOf(dir);
+      if (!staging.empty() && fs::exists(staging + "/journal.bin") && journalCount(staging, "@sample-") >= 3) break;
+      std::this_thread::sleep_for(5ms);
+    }
+    ASSERT_TRUE(child.running()) << "the run ended before it could be killed";
+    child.signal(SIGKILL);
+    child.wait();
+  }
+  ASSERT_FALSE(staging.empty());
+  const int samplesKept = journalCount(staging, "@sample-");
+  EXPECT_GE(samplesKept, 3);
+  const Finished resumed = runCli({"study", "--resume", dir});
+  ASSERT_LE(resumed.code, 1) << resumed.err;
+  EXPECT_NE(resumed.err.find(", " + std::to_string(samplesKept) + " robust-front runs"), std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(readText(dir + "/results.json"), readText(scratch / "whole/results.json"));
+  EXPECT_EQ(readText(dir + "/results.csv"), readText(scratch / "whole/results.csv"));
+  EXPECT_NE(readText(dir + "/results.json").find("\"p_pareto\""), std::string::npos);
+}
+
 TEST(Resume, NothingToResumeIsAClearError) {
   ScratchFolder scratch;
   const Finished none = runCli({"study", "--resume", scratch / "never"});

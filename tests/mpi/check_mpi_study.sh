@@ -27,4 +27,8 @@ for p in 1 2 3; do
     echo "a result file differs for P = $p"; exit 1; }
   echo "P = $p: results.json identical ($(wc -c <"$scratch/ranks-$p/results.json") bytes)"
 done
+# With --uncertainty the robust front must be in the file that was compared.
+case " $* " in *" --uncertainty "*)
+  grep -q '"p_pareto"' "$scratch/single/results.json" || { echo "no robust front in results.json"; exit 1; } ;;
+esac
 echo ok

@@ -287,6 +287,57 @@ TEST(RobustFrontStudy, AScreenedStudySamplesOnlyTheArchitecturesThatRanTheFullSu
   EXPECT_EQ(s.massesSeen.size(), static_cast<std::size_t>(candidates));
 }
 
+TEST(RobustFrontStudy, ARunResumedFromTheSampleRecordsSimulatesOnlyTheRestAndEqualsTheWholeRun) {
+  const Project p = withSpreads(0.1);
+  std::atomic<int> wholeCalls{0};
+  FakeStageConfig wholeConfig;
+  wholeConfig.simulations = &wholeCalls;
+  SensitiveStages whole;
+  makeSensitive(whole, wholeConfig);
+  // Every candidate and sample is reported once, with the objective scenarios only.
+  std::map<std::pair<std::string, int>, std::vector<ScenarioResult>> records;
+  StudyCallbacks callbacks;
+  callbacks.sampleDone = [&](const std::string& id, int sample, const std::vector<ScenarioResult>& runs) {
+    EXPECT_TRUE(records.emplace(std::make_pair(id, sample), runs).second) << id << " " << sample;
+  };
+  const StudyResult a = runStudyWith(whole.stages, p, robustOptions(6, 2), callbacks, nullptr);
+  ASSERT_EQ(records.size(), 6u * 5u);
+  for (const auto& [key, runs] : records) {
+    ASSERT_EQ(runs.size(), a.objective.scenarios.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].scenario, a.objective.scenarios[i]);
+    for (const ScenarioResult& r : runs) EXPECT_TRUE(r.series.rows.empty());
+  }
+
+  // Resumed with the records of the even samples (and one that does not fit:
+  // another scenario list is simulated again).
+  std::atomic<int> calls{0};
+  FakeStageConfig config;
+  config.simulations = &calls;
+  SensitiveStages resumedStages;
+  makeSensitive(resumedStages, config);
+  StudyOptions o = robustOptions(6, 2);
+  int asked = 0, given = 0;
+  o.previousSampleRuns = [&](const std::string& id, int sample) -> std::optional<std::vector<ScenarioResult>> {
+    ++asked;
+    if (sample % 2) return std::nullopt;
+    std::vector<ScenarioResult> runs = records.at({id, sample});
+    if (id == "arch-001" && sample == 0) runs.pop_back();
+    if (runs.size() == records.at({id, sample}).size()) ++given;
+    return runs;
+  };
+  int reported = 0;
+  StudyCallbacks again;
+  again.sampleDone = [&](const std::string&, int, const std::vector<ScenarioResult>&) { ++reported; };
+  const StudyResult b = runStudyWith(resumedStages.stages, p, o, again, nullptr);
+  EXPECT_EQ(asked, 6 * 5);
+  EXPECT_EQ(given, 3 * 5 - 1);
+  EXPECT_EQ(reported, 6 * 5 - given);
+  const int objectiveScenarios = static_cast<int>(a.objective.scenarios.size());
+  EXPECT_EQ(wholeCalls.load() - calls.load(), given * objectiveScenarios);
+  EXPECT_EQ(serializeStudyResults(p, a), serializeStudyResults(p, b));
+  EXPECT_EQ(studyResultsCsv(p, a), studyResultsCsv(p, b));
+}
+
 TEST(RobustFrontStudy, WithoutSamplesTheResultsCarryNoRobustFront) {
   const Project p = defaultProject();
   const StudyResult r = runStudyWith(fakeStages({}), p, {}, {}, nullptr);
