@@ -181,6 +181,23 @@ Complexity readComplexity(const Fields& f, const json& c, const std::string& ptr
   return k;
 }
 
+// Where a run's energy went (docs/method.md#metrics): the comparison and the
+// report's Sankey figure read it.
+EnergyBreakdown readBreakdown(const Fields& f, const json& b, const std::string& ptr) {
+  EnergyBreakdown out;
+  out.compressor_kWh = f.metric(b, ptr, "compressor_kWh");
+  out.pumps_kWh = f.metric(b, ptr, "pumps_kWh");
+  out.fans_kWh = f.metric(b, ptr, "fans_kWh");
+  out.heaters_kWh = f.metric(b, ptr, "heaters_kWh");
+  out.fromAmbient_kWh = f.metric(b, ptr, "from_ambient_kWh");
+  out.drivetrainLoss_kWh = f.metric(b, ptr, "drivetrain_loss_kWh");
+  out.batteryJoule_kWh = f.metric(b, ptr, "battery_joule_kWh");
+  out.toCabin_kWh = f.metric(b, ptr, "to_cabin_kWh");
+  out.toBattery_kWh = f.metric(b, ptr, "to_battery_kWh");
+  out.ambientLoss_kWh = f.metric(b, ptr, "ambient_loss_kWh");
+  return out;
+}
+
 // The per-mode metrics and group flows (docs/method.md#metrics) that explain
 // differences between architectures; absent in files of older versions.
 std::vector<ModeMetrics> readModeMetrics(const Fields& f, const json& s, const std::string& ptr) {
@@ -247,6 +264,12 @@ ScenarioResult readScenario(const Project& project, const Fields& f, const json&
   r.tComfort_C = f.metric(s, ptr, "t_comfort_C");
   r.meanCop = f.metric(s, ptr, "mean_cop");
   r.energyBalanceResidual = f.metric(s, ptr, "energy_balance_residual");
+  // Written by every version that writes the per-mode metrics; absent in
+  // older files, where they stay 0 as before.
+  if (f.optionalMember(s, "audit_residual")) r.auditResidual = f.metric(s, ptr, "audit_residual");
+  if (f.optionalMember(s, "final_soc")) r.finalSoc = f.metric(s, ptr, "final_soc");
+  if (const json* b = f.optionalMember(s, "breakdown"); b && !b->is_null())
+    r.breakdown = readBreakdown(f, *b, ptr + "/breakdown");
   r.modes = readModeMetrics(f, s, ptr);
   return r;
 }

@@ -72,6 +72,13 @@ void expectSameScenario(const ScenarioResult& a, const ScenarioResult& b) {
     EXPECT_EQ(a.tHeat_s, b.tHeat_s);
     EXPECT_EQ(a.modes, b.modes);  // every per-mode metric and group flow
     EXPECT_FALSE(b.modes.empty());
+    // The energy breakdown (the comparison's heat to cabin and battery, the
+    // report's Sankey figure), the audit and the final state of charge.
+    EXPECT_EQ(a.breakdown, b.breakdown);
+    EXPECT_NE(b.breakdown.toCabin_kWh, 0);
+    EXPECT_EQ(a.auditResidual, b.auditResidual);
+    EXPECT_EQ(a.finalSoc, b.finalSoc);
+    EXPECT_NE(b.finalSoc, 0);
   } else {
     EXPECT_EQ(b.energy_kWh, 0);
     EXPECT_FALSE(b.tHeat_s);
@@ -130,6 +137,27 @@ TEST_F(StudyDirectoryReading, ReadsBackWhatTheStudyWrote) {
   }
   // arch-003 never reaches comfort in the winter test (synthetic study).
   EXPECT_EQ(s.architectures[2].terms.notReached, 1);
+}
+
+TEST_F(StudyDirectoryReading, AnOlderFileWithoutBreakdownAuditOrSocStillOpens) {
+  editJson("results.json", [](json& j) {
+    for (json& a : j["architectures"])
+      for (json& s : a["scenarios"]) {
+        s.erase("breakdown");
+        s.erase("audit_residual");
+        s.erase("final_soc");
+      }
+  });
+  const LoadedStudy back = readStudyDirectory(dir_.string());
+  const ScenarioResult& r = back.study.architectures[0].scenarios[0];
+  EXPECT_EQ(r.breakdown, EnergyBreakdown{});
+  EXPECT_EQ(r.finalSoc, 0);
+  EXPECT_EQ(r.energy_kWh, 0.5);
+}
+
+TEST_F(StudyDirectoryReading, ABreakdownOfTheWrongTypeIsNamedByItsPointer) {
+  editJson("results.json", [](json& j) { j["architectures"][0]["scenarios"][0]["breakdown"]["to_cabin_kWh"] = "hot"; });
+  EXPECT_NE(refusal().find("/architectures/0/scenarios/0/breakdown/to_cabin_kWh"), std::string::npos) << refusal();
 }
 
 TEST_F(StudyDirectoryReading, WithoutTimeSeriesReadsOnlyTheMetrics) {
