@@ -12,6 +12,7 @@
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -135,6 +136,27 @@ class StudyTest : public QObject {
     QVERIFY2(titles.contains("Screen"), qPrintable(titles.join("|")));
     QVERIFY2(!titles.contains("screen"), qPrintable(titles.join("|")));
     for (const char* title : {"Enumerate", "Valves + verify", "Simulate", "Pareto"}) QVERIFY(titles.contains(title));
+  }
+
+  void robustFrontStageIsTitledAndTimedOnItsOwnPace() {
+    StudyProgressPanel panel;
+    panel.setRunning(true);
+    panel.setStageProgress("simulate", 10, 10, "");
+    panel.setStageProgress("robust", 0, 100, "");
+    QVERIFY(panel.bar("robust"));
+    QStringList titles;
+    for (QLabel* label : panel.findChildren<QLabel*>()) titles << label->text();
+    QVERIFY2(titles.contains("Robust front"), qPrintable(titles.join("|")));
+    QVERIFY(!titles.contains("robust"));
+    // Timed from the robust front's own start: 50 of 100 after ~300 ms is
+    // about as long again, said to be the robust front's.
+    QTest::qWait(300);
+    panel.setStageProgress("robust", 50, 100, "arch-002");
+    QVERIFY2(QRegularExpression("^Elapsed \\d+:\\d\\d — about 0:0[0-2] left in the robust front$")
+                 .match(panel.timeText())
+                 .hasMatch(),
+             qPrintable(panel.timeText()));
+    panel.setRunning(false);
   }
 
   void tableSortsByNumbers() {
@@ -277,11 +299,10 @@ class StudyTest : public QObject {
     w.resize(1280, 800);
     QTest::qWait(50);
     series->plot()->replot();
-    QVERIFY2(series->plot()->legend->rowCount() == 1,
-             qPrintable(QString("%1 rows of %2 columns in %3 px")
-                            .arg(series->plot()->legend->rowCount())
-                            .arg(series->plot()->legend->columnCount())
-                            .arg(series->plot()->width())));
+    QVERIFY2(series->plot()->legend->rowCount() == 1, qPrintable(QString("%1 rows of %2 columns in %3 px")
+                                                                     .arg(series->plot()->legend->rowCount())
+                                                                     .arg(series->plot()->legend->columnCount())
+                                                                     .arg(series->plot()->width())));
     QVERIFY(series->plot()->legend->outerRect().bottom() <= series->plot()->height());
     series->compareChoice()->setCurrentIndex(series->compareChoice()->findData(b));
     QVERIFY(series->graphNames().contains("cabin (" + idA + ")"));

@@ -18,6 +18,7 @@ QString stageTitle(const QString& stage) {
   if (stage == QLatin1String("screen")) return QObject::tr("Screen");
   if (stage == QLatin1String("simulate")) return QObject::tr("Simulate");
   if (stage == QLatin1String("pareto")) return QObject::tr("Pareto");
+  if (stage == QLatin1String("robust")) return QObject::tr("Robust front");
   return stage;
 }
 
@@ -93,8 +94,15 @@ void StudyProgressPanel::setStageProgress(const QString& rawStage, qint64 done, 
     bar->setRange(0, 0);  // unknown total: busy indicator
   }
   details_[stage]->setText(detail);
-  if (stage == QLatin1String("simulate") && running_ && total > 0) {
-    if (simulateStart_ms_ < 0) simulateStart_ms_ = clock_.elapsed();
+  const bool simulating =
+      stage == QLatin1String("screen") || stage == QLatin1String("simulate") || stage == QLatin1String("robust");
+  if (simulating && running_ && total > 0) {
+    // Each simulating stage has its own pace (the robust front runs only the
+    // objective scenarios): a new one is timed from its own start.
+    if (stage != timedStage_) {
+      timedStage_ = stage;
+      simulateStart_ms_ = clock_.elapsed();
+    }
     simulateFraction_ = static_cast<double>(std::min(done, total)) / static_cast<double>(total);
   }
   if (running_) updateTime();
@@ -104,6 +112,7 @@ void StudyProgressPanel::setRunning(bool running) {
   cancel_->setEnabled(running);
   if (running && !running_) {
     clock_.start();
+    timedStage_.clear();
     simulateStart_ms_ = -1;
     simulateFraction_ = 0;
     tick_->start();
@@ -130,12 +139,15 @@ void StudyProgressPanel::updateTime() {
     time_->setText(tr("Took %1").arg(elapsed));
     return;
   }
-  // The simulation is nearly all of a study's time: extrapolate its pace.
+  // The simulation is nearly all of a study's time: extrapolate the pace of
+  // the simulating stage that runs.
   QString remaining = tr("estimating the time left once the simulation has started…");
   if (simulateStart_ms_ >= 0 && simulateFraction_ > 0.02) {
     const double spent_ms = static_cast<double>(elapsed_ms - simulateStart_ms_);
     const double left_s = spent_ms * (1 - simulateFraction_) / simulateFraction_ / 1000.0;
     remaining = tr("about %1 left").arg(formatDuration(static_cast<qint64>(std::ceil(left_s))));
+    // The robust front follows the simulation and is timed once it starts.
+    if (timedStage_ == QLatin1String("robust")) remaining += tr(" in the robust front");
   }
   time_->setText(tr("Elapsed %1 — %2").arg(elapsed, remaining));
 }

@@ -48,7 +48,10 @@ class StudyProgressPanel : public QWidget {
   QTimer* tick_;
   QElapsedTimer clock_;
   bool running_ = false;
-  qint64 simulateStart_ms_ = -1;  // when the simulate stage reported first
+  // The simulating stage being timed (screen, simulate or the robust front:
+  // nearly all of a study's time), when it reported first, how far it is.
+  QString timedStage_;
+  qint64 simulateStart_ms_ = -1;
   double simulateFraction_ = 0;
   void updateTime();
 };
