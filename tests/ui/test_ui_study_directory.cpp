@@ -26,6 +26,7 @@
 #include "tests/ui/UiTestSupport.h"
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
+#include "ui/results/ArchitectureComparison.h"
 #include "ui/results/ArchitectureScene.h"
 #include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ArchitectureViewPanel.h"
@@ -124,6 +125,23 @@ class StudyDirectoryTest : public QObject {
     QCOMPARE(w.results()->count(), archCount);
     QCOMPARE(w.architectureTable()->table()->model()->rowCount(), archCount);
     QVERIFY(w.exportAction()->isEnabled());
+
+    // The comparison of two reopened architectures has the heat each run
+    // delivered (read from results.json, not left at zero).
+    {
+      std::vector<int> ok;
+      for (int r = 0; r < w.results()->count(); ++r)
+        if (w.results()->at(r)->verified) ok.push_back(r);
+      QVERIFY(ok.size() >= 2);
+      int heatRows = 0;
+      for (const ComparisonRow& row :
+           compareArchitectures(w.document()->project(), *w.results()->at(ok[0]), *w.results()->at(ok[1])))
+        if (row.quantity == QStringLiteral("heat to cabin [kWh]") && row.first && row.second) {
+          ++heatRows;
+          QVERIFY2(*row.first != 0 || *row.second != 0, qPrintable(row.scenario));
+        }
+      QVERIFY(heatRows >= 1);
+    }
 
     ParetoChart* chart = w.paretoChart();
     QCoreApplication::processEvents();
