@@ -135,12 +135,18 @@ TEST(Resume, KilledRobustFrontResumesWithoutRedoingTheSamplesItFinished) {
     child.wait();
   }
   ASSERT_FALSE(staging.empty());
-  const int samplesKept = journalCount(staging, "@sample-");
-  EXPECT_GE(samplesKept, 3);
+  // A kill in the middle of a record's write leaves it torn: the journal
+  // keeps the complete ones, at least all but that one.
+  const int samplesSeen = journalCount(staging, "@sample-");
+  EXPECT_GE(samplesSeen, 3);
   const Finished resumed = runCli({"study", "--resume", dir});
   ASSERT_LE(resumed.code, 1) << resumed.err;
-  EXPECT_NE(resumed.err.find(", " + std::to_string(samplesKept) + " robust-front runs"), std::string::npos)
-      << resumed.err;
+  int samplesKept = -1;
+  for (int n = samplesSeen; n >= samplesSeen - 1 && samplesKept < 0; --n)
+    if (resumed.err.find(", " + std::to_string(n) + " robust-front runs") != std::string::npos) samplesKept = n;
+  ASSERT_GE(samplesKept, 2) << resumed.err;
+  // They were not simulated again: the robust stage starts at their count.
+  EXPECT_NE(resumed.err.find("[robust] " + std::to_string(samplesKept) + "/"), std::string::npos) << resumed.err;
   EXPECT_EQ(readText(dir + "/results.json"), readText(scratch / "whole/results.json"));
   EXPECT_EQ(readText(dir + "/results.csv"), readText(scratch / "whole/results.csv"));
   EXPECT_NE(readText(dir + "/results.json").find("\"p_pareto\""), std::string::npos);

@@ -157,6 +157,14 @@ class StudyTest : public QObject {
                  .hasMatch(),
              qPrintable(panel.timeText()));
     panel.setRunning(false);
+    // The screening's time left is its own, not the study's: it says so.
+    StudyProgressPanel screened;
+    screened.setRunning(true);
+    screened.setStageProgress("screen", 0, 10, "");
+    QTest::qWait(200);
+    screened.setStageProgress("screen", 5, 10, "");
+    QVERIFY2(screened.timeText().endsWith(QStringLiteral(" left in the screening")), qPrintable(screened.timeText()));
+    screened.setRunning(false);
   }
 
   void tableSortsByNumbers() {

@@ -103,7 +103,7 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
   plot_->legend->setBorderPen(Qt::NoPen);
   plot_->plotLayout()->addElement(1, 0, plot_->legend);
   plot_->plotLayout()->setRowStretchFactor(1, 0.001);
-  // Every metric is minimised; say so above the data, where the eye starts.
+  // Which way is better on the two axes, above the data, where the eye starts.
   plot_->plotLayout()->insertRow(0);
   better_ = new QCPTextElement(plot_, betterSentence(StudyMetric::ComplexityFactor, StudyMetric::Objective),
                                QFont(font().family(), 8));

@@ -20,8 +20,8 @@ namespace tmsarch::ui {
 class ArchitectureSelection;
 class StudyResults;
 
-// All architectures in two chosen metrics (both minimised, which the axis
-// titles say), the exact non-dominated front in green. Both axes fit the
+// All architectures in two chosen metrics (each in its sense: a note above
+// the plot says which way is better), the exact non-dominated front in green. Both axes fit the
 // data with a margin whenever the data or a metric changes; the wheel zooms,
 // dragging pans and "Fit" shows everything again. The legend sits below the
 // plot, never over a point. Hovering a point names the architecture and its

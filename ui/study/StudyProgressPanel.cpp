@@ -147,7 +147,10 @@ void StudyProgressPanel::updateTime() {
     const double left_s = spent_ms * (1 - simulateFraction_) / simulateFraction_ / 1000.0;
     remaining = tr("about %1 left").arg(formatDuration(static_cast<qint64>(std::ceil(left_s))));
     // The robust front follows the simulation and is timed once it starts.
+    // The screen is followed by the full suite of its best: its time left is
+    // its own, and says so.
     if (timedStage_ == QLatin1String("robust")) remaining += tr(" in the robust front");
+    if (timedStage_ == QLatin1String("screen")) remaining += tr(" in the screening");
   }
   time_->setText(tr("Elapsed %1 — %2").arg(elapsed, remaining));
 }
