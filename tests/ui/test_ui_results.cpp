@@ -257,7 +257,7 @@ class ResultsTest : public QObject {
     robust.mean = 1.86;
     robust.stdDev = 0.01;
     robust.p5 = 1.84;
-    robust.p95 = 1.90;
+    robust.p95 = 1.98;                            // above every objective (1.70..1.89)
     study.architectures[19].robustness = robust;  // arch-020 at (51, 1.87)
     Robustness never = robust;
     never.onFront = 0;
@@ -267,7 +267,10 @@ class ResultsTest : public QObject {
     const auto bar = chart->robustness().barRange(19);
     QVERIFY(bar);
     QCOMPARE(bar->first, 1.84);
-    QCOMPARE(bar->second, 1.90);
+    QCOMPARE(bar->second, 1.98);
+    // The axis holds the bar whole, not only the points.
+    QVERIFY2(chart->plot()->yAxis->range().upper > 1.98,
+             qPrintable(QString::number(chart->plot()->yAxis->range().upper)));
     QCOMPARE(*chart->robustness().discAlpha(19), 191);  // 0.75 x 255, rounded
     QCOMPARE(*chart->robustness().discAlpha(3), 0);
     QVERIFY(!chart->robustness().barRange(0));  // no samples for arch-001

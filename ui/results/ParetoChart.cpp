@@ -205,7 +205,14 @@ void ParetoChart::fitToData() {
   auto [yLo, yHi] =
       std::minmax_element(points_.begin(), points_.end(), [](const Point& a, const Point& b) { return a.y < b.y; });
   fit(plot_->xAxis, xLo->x, xHi->x);
-  fit(plot_->yAxis, yLo->y, yHi->y);
+  // The robust front's bars are data too: the axis holds them whole.
+  double lo = yLo->y, hi = yHi->y;
+  for (const Point& p : points_)
+    if (const auto bar = robust_.barRange(p.row)) {
+      lo = std::min(lo, bar->first);
+      hi = std::max(hi, bar->second);
+    }
+  fit(plot_->yAxis, lo, hi);
 }
 
 void ParetoChart::highlight(int row) {
