@@ -94,7 +94,10 @@ class StudyTest : public QObject {
     QVERIFY(w.runner()->isRunning());
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(finished.wait(90000));
-    // The architecture view lays out in the background; that too must not stall.
+    // The first Pareto architecture is selected on the next turn of the
+    // event loop and drawn, laid out in the background: the stall counts
+    // until it is on screen.
+    QTRY_VERIFY(w.selection()->current() >= 0);
     QTRY_VERIFY(!w.architectureView()->drawingPending());
     worstStall_ms_ = probe.worst_ms();
     QCOMPARE(failed.count(), 0);

@@ -16,6 +16,7 @@
 #include <QStyle>
 #include <QTabWidget>
 #include <QThread>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -559,8 +560,14 @@ void MainWindow::studyFinished(const std::shared_ptr<const StudyResult>& result)
                               .arg(result->architectures.size())
                               .arg(verified)
                               .arg(pareto));
-  if (!result->cancelled && selection_->current() < 0) selectFirstParetoArchitecture();
   updateResultsBanner();
+  // Selecting draws the architecture, its schedule and its time series: on
+  // a turn of the event loop of its own, so that taking in the results and
+  // drawing the first architecture do not add up to one long stall.
+  if (!result->cancelled && selection_->current() < 0)
+    QTimer::singleShot(0, this, [this] {
+      if (selection_->current() < 0) selectFirstParetoArchitecture();
+    });
 }
 
 void MainWindow::selectFirstParetoArchitecture() {
