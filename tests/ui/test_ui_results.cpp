@@ -64,6 +64,17 @@ StudyResult handMadeStudy(const Project& p) {
   return study;
 }
 
+// A window at 1280 x 800 on the Results tab, shown and exposed; message
+// boxes stay quiet.
+bool showOnResultsTab(MainWindow& w) {
+  w.setQuietErrors(true);
+  w.resize(1280, 800);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return false;
+  w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+  return true;
+}
+
 void showResults(MainWindow& w, const StudyResult& study) {
   w.results()->begin(w.document()->project());
   w.results()->finish(study);
@@ -90,11 +101,7 @@ class ResultsTest : public QObject {
 
   void paretoAxesFitTheDataOnEveryChange() {
     MainWindow w;
-    w.setQuietErrors(true);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    QVERIFY(showOnResultsTab(w));
     ParetoChart* chart = w.paretoChart();
     showResults(w, handMadeStudy(w.document()->project()));
     QCPAxis* x = chart->plot()->xAxis;
@@ -156,11 +163,7 @@ class ResultsTest : public QObject {
   // times, so Chao1 = 20 + 10^2 / (2 * 5) = 30 and the sample has seen 66.7 %.
   void discoveryTabShowsTheCurveAndTheChao1Estimate() {
     MainWindow w;
-    w.setQuietErrors(true);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    QVERIFY(showOnResultsTab(w));
     auto* panel = w.findChild<DiscoveryPanel*>();
     QVERIFY(panel);
     QVERIFY(!panel->estimateShown());
@@ -201,10 +204,7 @@ class ResultsTest : public QObject {
 
   void wheelZoomsAndFitShowsEverythingAgain() {
     MainWindow w;
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    QVERIFY(showOnResultsTab(w));
     ParetoChart* chart = w.paretoChart();
     showResults(w, handMadeStudy(w.document()->project()));
     const QCPRange fitted = chart->plot()->xAxis->range();
@@ -218,10 +218,7 @@ class ResultsTest : public QObject {
 
   void hoveringAPointNamesItWithBothValues() {
     MainWindow w;
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    QVERIFY(showOnResultsTab(w));
     ParetoChart* chart = w.paretoChart();
     showResults(w, handMadeStudy(w.document()->project()));
     const int row = 19;  // arch-020: factor 51, objective 1.70 + 0.01 * (57 % 20) = 1.87
@@ -242,10 +239,7 @@ class ResultsTest : public QObject {
   // axis shows the objective; the hover names P(Pareto).
   void robustFrontDrawsErrorBarsAndOpacityByProbability() {
     MainWindow w;
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
+    QVERIFY(showOnResultsTab(w));
     ParetoChart* chart = w.paretoChart();
     StudyResult study = handMadeStudy(w.document()->project());
     study.uncertainty.samples = 20;
