@@ -43,21 +43,24 @@ const MetricInfo& info(StudyMetric metric) {
 }
 
 // Weighted sum of one scenario metric over every scenario; unset when any
-// scenario failed or is missing.
+// scenario failed or is missing, or when `get` has no value for a run.
 template <typename Get>
 std::optional<double> weightedSum(const Project& project, const ArchitectureResult& result, Get get) {
   if (!result.verified || result.scenarios.size() != project.scenarios.size()) return std::nullopt;
   double sum = 0;
   for (std::size_t i = 0; i < project.scenarios.size(); ++i) {
     if (!result.scenarios[i].ok) return std::nullopt;
-    sum += project.scenarios[i].weight * get(result.scenarios[i]);
+    const std::optional<double> value = get(result.scenarios[i]);
+    if (!value) return std::nullopt;
+    sum += project.scenarios[i].weight * *value;
   }
   return sum;
 }
 
 // Time-mean of the flow diverted into branches that serve nothing over a run
 // (docs/method.md#metrics): each visited mode's waste weighted by the time
-// spent in it. Unset for a file of an older version without mode metrics.
+// spent in it. Unset for a results file of an older version without
+// per-mode metrics: unknown, not zero.
 std::optional<double> timeMeanWaste_Lpm(const ScenarioResult& r) {
   double flowTime = 0, time = 0;
   for (const ModeMetrics& m : r.modes) {
@@ -68,20 +71,14 @@ std::optional<double> timeMeanWaste_Lpm(const ScenarioResult& r) {
   return flowTime / time;
 }
 
-// Results files of older versions have no per-mode metrics; a metric made of
-// them is then unknown, not zero.
-bool everyRunHasModeMetrics(const ArchitectureResult& result) {
-  for (const ScenarioResult& s : result.scenarios)
-    if (s.ok && !timeMeanWaste_Lpm(s)) return false;
-  return true;
-}
-
-// Net heat into the cabin (or packs) over a run: the sum over the visited
-// modes, which is also the energy breakdown's to_cabin (to_battery).
-double netHeat_kWh(const ScenarioResult& r, double ModeMetrics::*member) {
+// Magnitude of the net heat into the cabin (or packs) over a run: the sum
+// over the visited modes, which is also the energy breakdown's to_cabin
+// (to_battery). Unset, like the waste, without per-mode metrics.
+std::optional<double> netHeatMagnitude_kWh(const ScenarioResult& r, double ModeMetrics::*member) {
+  if (r.modes.empty()) return std::nullopt;
   double sum = 0;
   for (const ModeMetrics& m : r.modes) sum += m.*member;
-  return sum;
+  return std::abs(sum);
 }
 
 // Heat the heat pump delivered for the modes' purposes over compressor
@@ -89,16 +86,13 @@ double netHeat_kWh(const ScenarioResult& r, double ModeMetrics::*member) {
 // short run with a high COP counts for its energy, not as one scenario in a
 // mean of ratios. Unset when the compressor never ran.
 std::optional<double> seasonalCop(const Project& project, const ArchitectureResult& result) {
-  if (!result.verified || result.scenarios.size() != project.scenarios.size()) return std::nullopt;
-  double useful = 0, compressor = 0;
-  for (std::size_t i = 0; i < project.scenarios.size(); ++i) {
-    const ScenarioResult& s = result.scenarios[i];
-    if (!s.ok) return std::nullopt;
-    useful += project.scenarios[i].weight * s.meanCop * s.compressorEnergy_kWh;
-    compressor += project.scenarios[i].weight * s.compressorEnergy_kWh;
-  }
-  if (compressor <= 0) return std::nullopt;
-  return useful / compressor;
+  const auto useful = weightedSum(project, result, [](const ScenarioResult& r) -> std::optional<double> {
+    return r.meanCop * r.compressorEnergy_kWh;
+  });
+  const auto compressor = weightedSum(
+      project, result, [](const ScenarioResult& r) -> std::optional<double> { return r.compressorEnergy_kWh; });
+  if (!useful || !compressor || *compressor <= 0) return std::nullopt;
+  return *useful / *compressor;
 }
 
 }  // namespace
@@ -152,24 +146,22 @@ std::optional<double> metricValue(const Project& project, const ArchitectureResu
     case StudyMetric::Lines: return c.lines;
     case StudyMetric::Objective: return result.objective;
     case StudyMetric::WeightedEnergy:
-      return weightedSum(project, result, [](const ScenarioResult& r) { return r.energy_kWh; });
+      return weightedSum(project, result,
+                         [](const ScenarioResult& r) -> std::optional<double> { return r.energy_kWh; });
     case StudyMetric::WeightedHeatTime:
       if (!result.objective) return std::nullopt;
       return result.terms.tHeat_s;
     case StudyMetric::WeightedBatteryRise:
-      return weightedSum(project, result, [](const ScenarioResult& r) { return r.batteryRise_K; });
-    case StudyMetric::WeightedCoolantWaste:
-      if (!everyRunHasModeMetrics(result)) return std::nullopt;
-      return weightedSum(project, result, [](const ScenarioResult& r) { return *timeMeanWaste_Lpm(r); });
+      return weightedSum(project, result,
+                         [](const ScenarioResult& r) -> std::optional<double> { return r.batteryRise_K; });
+    case StudyMetric::WeightedCoolantWaste: return weightedSum(project, result, timeMeanWaste_Lpm);
     case StudyMetric::SeasonalCop: return seasonalCop(project, result);
     case StudyMetric::WeightedCabinHeat:
-      if (!everyRunHasModeMetrics(result)) return std::nullopt;
       return weightedSum(project, result,
-                         [](const ScenarioResult& r) { return std::abs(netHeat_kWh(r, &ModeMetrics::cabinHeat_kWh)); });
+                         [](const ScenarioResult& r) { return netHeatMagnitude_kWh(r, &ModeMetrics::cabinHeat_kWh); });
     case StudyMetric::WeightedBatteryHeat:
-      if (!everyRunHasModeMetrics(result)) return std::nullopt;
       return weightedSum(project, result, [](const ScenarioResult& r) {
-        return std::abs(netHeat_kWh(r, &ModeMetrics::batteryHeat_kWh));
+        return netHeatMagnitude_kWh(r, &ModeMetrics::batteryHeat_kWh);
       });
   }
   return std::nullopt;
