@@ -411,6 +411,9 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     callbacks.architectureDone = [&](const ArchitectureResult& r) {
       if (!r.verified || interrupt.interrupted() || !journalError.empty()) return;
       try {
+        // The architecture's series are on the disk before the journal
+        // spares a resumed run their simulation.
+        syncFileSystem(dir->staging());
         journal->append(r.arch.id, r.scenarios);
       } catch (const InputError& e) {
         journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());

@@ -92,7 +92,11 @@ std::string systemReason(int e) {
   return text;
 }
 
-void writeFileAtomically(const std::string& path, std::string_view contents) {
+namespace {
+
+// Writes `contents` to the temporary file beside `path`, flushed to the disk
+// when `sync` is set, and renames it over `path`.
+void replaceFile(const std::string& path, std::string_view contents, bool sync) {
   const std::string tmp = path + ".tmp-save";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) writeFailed(path, "cannot write the file", errno);
@@ -104,7 +108,7 @@ void writeFileAtomically(const std::string& path, std::string_view contents) {
   }
   // On the disk before it replaces the old file: a rename that reaches the
   // disk before the data would leave an empty file after a crash.
-  if (const int e = syncDescriptor(fd)) {
+  if (const int e = sync ? syncDescriptor(fd) : 0) {
     ::close(fd);
     ::unlink(tmp.c_str());
     writeFailed(path, "flushing the file to the disk failed", e);
@@ -120,7 +124,37 @@ void writeFileAtomically(const std::string& path, std::string_view contents) {
     ::unlink(tmp.c_str());
     writeFailed(path, "cannot replace the file", e);
   }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, std::string_view contents) {
+  replaceFile(path, contents, true);
   syncFolder(parentFolder(path));
+}
+
+void writeFileDeferringSync(const std::string& path, std::string_view contents) {
+  replaceFile(path, contents, false);
+}
+
+void syncFileSystem(const std::string& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    throw InputError(
+        Diagnostic{folder, "", "cannot open the folder to flush its files to the disk: " + systemReason(e), fixFor(e)});
+  }
+  int e = injectedSyncError.load();
+  if (e == 0)
+    while (::syncfs(fd) != 0) {
+      if (errno == EINTR) continue;
+      e = errno;
+      break;
+    }
+  ::close(fd);
+  if (e != 0)
+    throw InputError(
+        Diagnostic{folder, "", "flushing the folder's files to the disk failed: " + systemReason(e), fixFor(e)});
 }
 
 void syncFolder(const std::string& folder) {

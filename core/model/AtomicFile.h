@@ -15,6 +15,18 @@ namespace tmsarch {
 // never an empty one (docs/method.md#faults).
 void writeFileAtomically(const std::string& path, std::string_view contents);
 
+// The same replacement through a temporary file, safe against a killed
+// process (the kernel holds the data once the rename returns), but without
+// the two flushes: the file reaches the disk at the next syncFileSystem()
+// of its file system. For many files whose durability one later marker
+// vouches for (a study's time series before its journal record or its
+// run.json): one flush of the file system costs a fraction of thousands.
+void writeFileDeferringSync(const std::string& path, std::string_view contents);
+
+// Flushes every file written on the file system holding `folder` (syncfs(2)).
+// Throws InputError naming the folder and errno on failure.
+void syncFileSystem(const std::string& folder);
+
 // Flushes a folder's entries (files created, renamed or removed in it) to the
 // disk. Throws InputError naming the folder and errno on failure. File
 // systems that cannot sync a folder (EINVAL) are not an error.

@@ -458,7 +458,7 @@ std::string timeSeriesFileName(const std::string& archId, const std::string& sce
 void writeTimeSeriesFile(const std::string& dir, const std::string& archId, const ScenarioResult& run) {
   const std::filesystem::path file =
       std::filesystem::path(dir) / "timeseries" / timeSeriesFileName(archId, run.scenario);
-  writeFileAtomically(file.string(), timeSeriesCsv(run.series));
+  writeFileDeferringSync(file.string(), timeSeriesCsv(run.series));
 }
 
 void prepareTimeSeriesFolder(const std::string& dir) {
@@ -512,6 +512,9 @@ void writeStudyFiles(const Project& project, const StudyResult& study, const std
       },
       cancel);
   if (failure) std::rethrow_exception(failure);
+  // The series, streamed or written above, are on the disk before run.json
+  // says the directory is complete.
+  syncFileSystem(dir);
   writeFileAtomically((root / "run.json").string(), serializeRunInfo(study));
 }
 

@@ -42,7 +42,12 @@ std::string timeSeriesFileName(const std::string& archId, const std::string& sce
 // Writes one run's series to DIR/timeseries/<arch>_<scenario>.csv
 // atomically: the file writeStudyFiles writes for it, so that a study can
 // stream its series as they are simulated (StudyOptions::seriesSink).
-// Throws InputError naming the path when it cannot be written.
+// The file is safe against a killed process at once but reaches the disk
+// only at the next syncFileSystem() of DIR, which the caller owes before
+// anything vouches for the file (a journal record; writeStudyFiles does it
+// before run.json): two flushes per file would cost more than a study's
+// simulations on some disks. Throws InputError naming the path when it
+// cannot be written.
 void writeTimeSeriesFile(const std::string& dir, const std::string& archId, const ScenarioResult& run);
 
 // Creates DIR/timeseries for streamed series and removes the half-written

@@ -66,6 +66,36 @@ TEST_F(AtomicFileTest, AFailedFlushFailsTheWriteWithErrnoAndKeepsTheOldFile) {
   EXPECT_FALSE(fs::exists(path + ".tmp-save"));
 }
 
+// A deferred write replaces the file as atomically as the synced one (no
+// temporary file left, the new contents whole) and makes no flush of its
+// own: with every flush failing it still succeeds, and the failure shows at
+// the file system's flush, which names the folder and errno.
+TEST_F(AtomicFileTest, ADeferredWriteReplacesTheFileAndTheFileSystemFlushReportsAFailure) {
+  const std::string path = root_ + "/series.csv";
+  writeFileDeferringSync(path, "one\n");
+  failSyncsForTest(EIO);
+  EXPECT_NO_THROW(writeFileDeferringSync(path, "two\n"));
+  EXPECT_EQ(read(path), "two\n");
+  EXPECT_FALSE(fs::exists(path + ".tmp-save"));
+  try {
+    syncFileSystem(root_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].file, root_);
+    EXPECT_EQ(e.diagnostics()[0].message, "flushing the folder's files to the disk failed: Input/output error (EIO)");
+  }
+  failSyncsForTest(0);
+  EXPECT_NO_THROW(syncFileSystem(root_));
+  try {
+    syncFileSystem(root_ + "/missing");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics()[0].file, root_ + "/missing");
+    EXPECT_NE(e.diagnostics()[0].message.find("No such file or directory (ENOENT)"), std::string::npos);
+  }
+}
+
 TEST_F(AtomicFileTest, AFailedFolderFlushNamesTheFolderAndErrno) {
   failSyncsForTest(ENOSPC);
   try {

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
+#include "core/model/Diagnostic.h"
 #include "core/study/ResultsFiles.h"
 #include "tests/core/study/SyntheticStudy.h"
 
@@ -208,6 +210,44 @@ TEST(StudyFiles, WritesEveryFileAndArchitecturesRoundTrip) {
   Architecture back = loadArchitecture(p, (dir / "architectures/arch-003.json").string());
   EXPECT_EQ(back.lines, study.architectures[2].arch.lines);
   EXPECT_EQ(back.modes, study.architectures[2].arch.modes);
+  std::filesystem::remove_all(dir);
+}
+
+// The series are written without a flush each and flushed together before
+// run.json: when that flush fails the study directory says nothing of being
+// complete, and the error names the folder.
+TEST(StudyFiles, AFailedFlushOfTheSeriesLeavesNoCompleteMarker) {
+  const Project& p = defaultProject();
+  StudyResult study = testing::syntheticStudy(p);
+  auto dir = std::filesystem::temp_directory_path() / "tmsarch-study-files-flush-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  failSyncsForTest(EIO);
+  std::string file, message;
+  try {
+    writeStudyFiles(p, study, dir.string());
+  } catch (const InputError& e) {
+    file = e.diagnostics().at(0).file;
+    message = e.diagnostics().at(0).message;
+  }
+  failSyncsForTest(0);
+  // results.json is written (and flushed) first, so the injected failure
+  // stops the run there; the series' own path is exercised below.
+  EXPECT_FALSE(std::filesystem::exists(dir / "run.json"));
+  EXPECT_FALSE(message.empty());
+
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "timeseries");
+  failSyncsForTest(EIO);
+  EXPECT_NO_THROW(writeTimeSeriesFile(dir.string(), "arch-001", study.architectures[0].scenarios[0]));
+  try {
+    syncFileSystem(dir.string());
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).file, dir.string());
+  }
+  failSyncsForTest(0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "timeseries" / timeSeriesFileName("arch-001", p.scenarios[0].name)));
   std::filesystem::remove_all(dir);
 }
 
