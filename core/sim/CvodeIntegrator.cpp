@@ -46,6 +46,14 @@ int keepKluAnalysis(SUNLinearSolver solver) {
   return SUNLinSolInitialize_KLU(solver);
 }
 
+// CVODE zeroes the iteration matrix before it asks for a Jacobian, and the
+// Jacobian function writes every stored entry and the whole structure of
+// the matrix (fillJacobian), so zeroing it first is work thrown away at
+// every restart.
+int leaveForTheJacobian(SUNMatrix) {
+  return SUNMAT_SUCCESS;
+}
+
 // CVodeGetReturnFlagName hands back a malloc'd string the caller owns.
 std::string flagName(int flag) {
   char* name = CVodeGetReturnFlagName(flag);
@@ -312,6 +320,7 @@ bool CvodeIntegrator::start(double t0, const double* y0, std::string* error) {
     m.solver = SUNLinSol_KLU(m.y, m.matrix, m.context);
     if (!m.matrix || !m.solver) return *error = "cannot create the KLU sparse solver", false;
     m.solver->ops->initialize = keepKluAnalysis;
+    m.matrix->ops->zero = leaveForTheJacobian;
     flag = CVodeSetLinearSolver(m.cvode, m.solver, m.matrix);
     if (flag != CV_SUCCESS) return fail("sparse linear solver setup", flag);
     if ((flag = CVodeSetJacFn(m.cvode, Impl::jacobian)) != CV_SUCCESS) return fail("Jacobian function", flag);

@@ -24,7 +24,11 @@ inline double counterflow(double ntu, double cr) {
 // approximation of Incropera & DeWitt, Table 11.3.
 inline double crossflowUnmixed(double ntu, double cr) {
   if (cr < 1e-9) return reservoir(ntu);
-  return 1.0 - std::exp(std::pow(ntu, 0.22) / cr * (std::exp(-cr * std::pow(ntu, 0.78)) - 1.0));
+  if (!(ntu > 0)) return 0.0;
+  // NTU^0.78 = NTU / NTU^0.22: one power instead of two (radiators are
+  // evaluated at every right-hand side).
+  const double root = std::pow(ntu, 0.22);
+  return 1.0 - std::exp(root / cr * (std::exp(-cr * (ntu / root)) - 1.0));
 }
 
 // Heat from a lumped mass at tSource into coolant with capacity rate c

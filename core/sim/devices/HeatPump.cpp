@@ -39,6 +39,10 @@ void HeatPump::setMode(const ModeConditions&, const PlantMode&) {
       inputCells_.push_back(coolant_.firstCell(x.element));
     }
   available_ = condenserFlows && chillerFlows;
+  condenserConductance_.clear();
+  chillerConductance_.clear();
+  for (const Exchanger& x : condensers_) condenserConductance_.push_back(conductance(x));
+  for (const Exchanger& x : chillers_) chillerConductance_.push_back(conductance(x));
 }
 
 // The exchanger's coolant is one well-mixed volume whose temperature is its
@@ -60,14 +64,15 @@ double HeatPump::conductance(const Exchanger& x) const {
 // saturation temperature: the side acts as one exchanger whose conductance
 // is the sum of theirs and whose coolant temperature is their
 // conductance-weighted mean.
-ExchangerSide HeatPump::side(const std::vector<Exchanger>& exchangers, const double* y) const {
+ExchangerSide HeatPump::side(const std::vector<Exchanger>& exchangers, const std::vector<double>& conductances,
+                             const double* y) const {
   ExchangerSide s;
   double weighted = 0;
-  for (const Exchanger& x : exchangers) {
-    const double g = conductance(x);
+  for (std::size_t i = 0; i < exchangers.size(); ++i) {
+    const double g = conductances[i];
     if (g <= 0) continue;
     s.conductance_W_per_K += g;
-    weighted += g * y[coolant_.firstCell(x.element)];
+    weighted += g * y[coolant_.firstCell(exchangers[i].element)];
   }
   if (s.conductance_W_per_K > 0) s.inlet_C = weighted / s.conductance_W_per_K;
   return s;
@@ -75,19 +80,22 @@ ExchangerSide HeatPump::side(const std::vector<Exchanger>& exchangers, const dou
 
 HeatPumpPoint HeatPump::operatingPoint(const double* y) const {
   if (!available_ || demand_ <= 0) return {};
-  return solveHeatPump(compressor_, demand_, side(condensers_, y), side(chillers_, y));
+  const HeatPumpPoint point = solveHeatPump(compressor_, demand_, side(condensers_, condenserConductance_, y),
+                                            side(chillers_, chillerConductance_, y), lastEvaporating_C_);
+  if (point.running()) lastEvaporating_C_ = point.evaporating_C;
+  return point;
 }
 
 void HeatPump::evaluate(const double* y, const DeviceInputs&, DeviceOutputs& out) const {
   const HeatPumpPoint hp = operatingPoint(y);
   if (!hp.running()) return;
-  for (const Exchanger& x : condensers_) {
-    const int cell = coolant_.firstCell(x.element);
-    out.heat[cell] += conductance(x) * (hp.condensing_C - y[cell]);
+  for (std::size_t i = 0; i < condensers_.size(); ++i) {
+    const int cell = coolant_.firstCell(condensers_[i].element);
+    out.heat[cell] += condenserConductance_[i] * (hp.condensing_C - y[cell]);
   }
-  for (const Exchanger& x : chillers_) {
-    const int cell = coolant_.firstCell(x.element);
-    out.heat[cell] -= conductance(x) * (y[cell] - hp.evaporating_C);
+  for (std::size_t i = 0; i < chillers_.size(); ++i) {
+    const int cell = coolant_.firstCell(chillers_[i].element);
+    out.heat[cell] -= chillerConductance_[i] * (y[cell] - hp.evaporating_C);
   }
   (*out.boundary)[static_cast<int>(BoundaryChannel::Compressor)] += hp.power_W;
   DeviceReport& r = *out.report;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 #include <vector>
 
 #include "core/model/SimulationParameters.h"
@@ -38,7 +40,8 @@ class HeatPump : public ThermalDevice {
 
  private:
   double conductance(const Exchanger& x) const;
-  ExchangerSide side(const std::vector<Exchanger>& exchangers, const double* y) const;
+  ExchangerSide side(const std::vector<Exchanger>& exchangers, const std::vector<double>& conductances,
+                     const double* y) const;
 
   CompressorParameters compressor_;
   std::vector<Exchanger> condensers_, chillers_;
@@ -46,6 +49,12 @@ class HeatPump : public ThermalDevice {
   double demand_ = 0;
   bool available_ = false;
   std::vector<int> inputCells_;  // the exchangers' coolant cells
+  // Each exchanger's conductance at the mode's flows: fixed within a mode.
+  std::vector<double> condenserConductance_, chillerConductance_;
+  // The evaporating temperature of the last operating point: the next one,
+  // a right-hand side later, lies within millikelvin of it, which saves the
+  // root search most of its property evaluations (solveHeatPump's hint).
+  mutable double lastEvaporating_C_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace tmsarch

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/sim/devices/R1234yf.h"
@@ -91,6 +92,43 @@ double fallingRoot(const F& f, double lo, double flo, double hi, double fhi) {
   return 0.5 * (lo + hi);
 }
 
+// The root of a function falling on [lo, hi] near `guess`, found by
+// bracketing it from the guess with steps growing from kWarmStep_K and then
+// as fallingRoot does; empty when f(lo) <= 0 (no root above lo). Without a
+// usable guess it brackets [lo, hi] whole, as fallingRoot alone would.
+constexpr double kWarmStep_K = 1e-3;
+template <class F>
+std::optional<double> fallingRootNear(const F& f, double lo, double hi, double guess) {
+  auto whole = [&]() -> std::optional<double> {
+    const double flo = f(lo);
+    if (!(flo > 0)) return std::nullopt;
+    return fallingRoot(f, lo, flo, hi, f(hi));
+  };
+  if (!(guess > lo && guess < hi)) return whole();
+  const double fg = f(guess);
+  if (std::isnan(fg)) return whole();
+  if (fg == 0) return guess;
+  double step = kWarmStep_K;
+  if (fg > 0) {
+    for (double a = guess, fa = fg;; step *= 8) {
+      const double b = std::min(a + step, hi);
+      const double fb = f(b);
+      if (std::isnan(fb)) return whole();
+      if (fb <= 0) return fb == 0 ? b : fallingRoot(f, a, fa, b, fb);
+      if (b >= hi) return hi;  // f(hi) > 0: the root is at the end
+      a = b, fa = fb;
+    }
+  }
+  for (double b = guess, fb = fg;; step *= 8) {
+    const double a = std::max(b - step, lo);
+    const double fa = f(a);
+    if (std::isnan(fa)) return whole();
+    if (fa > 0) return fallingRoot(f, a, fa, b, fb);
+    if (a <= lo) return std::nullopt;
+    b = a, fb = fa;
+  }
+}
+
 class Cycle {
  public:
   Cycle(const CompressorParameters& p, const ExchangerSide& condenser, const ExchangerSide& evaporator)
@@ -155,7 +193,7 @@ HeatPumpPoint stopped(HeatPumpLimit limit) {
 }  // namespace
 
 HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const ExchangerSide& condenser,
-                            const ExchangerSide& evaporator) {
+                            const ExchangerSide& evaporator, double evaporatingHint) {
   if (!(demand > 0) || !(condenser.conductance_W_per_K > 0) || !(evaporator.conductance_W_per_K > 0))
     return stopped(HeatPumpLimit::Off);
   const double share = std::min(demand, 1.0);
@@ -190,9 +228,8 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
     return cycle.evaporatorHeat(te) - share * c.massFlowPerShare * c.refrigerationEffect;
   };
   double te = lowest;
-  const double excessAtBound = capacityExcess(lowest);
-  if (excessAtBound > 0) {
-    te = fallingRoot(capacityExcess, lowest, excessAtBound, tei, capacityExcess(tei));
+  if (const std::optional<double> root = fallingRootNear(capacityExcess, lowest, tei, evaporatingHint)) {
+    te = *root;
     limit = HeatPumpLimit::Speed;
   }
 

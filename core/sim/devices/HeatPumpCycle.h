@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 #include <string>
 
 // The vapour-compression heat pump between the liquid-cooled condenser (LCC)
@@ -55,11 +57,14 @@ struct HeatPumpPoint {
 
 // The operating point at the speed share `demand` (0..1, values above 1 count
 // as 1), reduced to the largest speed within the limits. Off (all zero) when
-// demand <= 0 or either side has no coolant flow. The result depends on the
-// arguments only (no state, no warm start) and is converged to round-off, so
-// finite differences of it are meaningful.
+// demand <= 0 or either side has no coolant flow. The result is converged to
+// round-off, so finite differences of it are meaningful. `evaporatingHint`
+// (the evaporating temperature of a nearby earlier point; NaN for none) only
+// starts the root search close to the root: the point found is the same to
+// round-off with or without it, in fewer property evaluations.
 HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const ExchangerSide& condenser,
-                            const ExchangerSide& evaporator);
+                            const ExchangerSide& evaporator,
+                            double evaporatingHint = std::numeric_limits<double>::quiet_NaN());
 
 // Empty when the parameters make a working compressor, else one sentence
 // naming the first bad field, its value and the fix, for the caller to

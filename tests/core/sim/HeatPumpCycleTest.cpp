@@ -302,6 +302,31 @@ TEST(HeatPumpCycle, SameInputsGiveTheSameBitsWhateverCameBefore) {
   EXPECT_EQ(first.power_W, again.power_W);
 }
 
+// The hint only starts the search: from a hint near the root, far from it,
+// outside the bracket or NaN, the point is the one found without a hint to
+// round-off (1e-10 K), over operating points on the speed, the power and the
+// cut-out limits.
+TEST(HeatPumpCycle, AnEvaporatingHintChangesNothingButTheSearch) {
+  const CompressorParameters p;
+  int compared = 0;
+  for (double demand : {0.05, 0.4, 1.0})
+    for (auto [tci, tei] : std::vector<std::pair<double, double>>{{20, 0}, {40, -10}, {60, 40}, {30, 25}, {10, -19}})
+      for (double g : {150.0, 800.0, 3000.0}) {
+        const ExchangerSide condenser{g, tci}, evaporator{800, tei};
+        const HeatPumpPoint cold = solveHeatPump(p, demand, condenser, evaporator);
+        for (double hint : {cold.evaporating_C, cold.evaporating_C + 2e-4, cold.evaporating_C - 0.3, tei - 30.0,
+                            tei + 5.0, std::nan("")}) {
+          const HeatPumpPoint warm = solveHeatPump(p, demand, condenser, evaporator, hint);
+          EXPECT_EQ(warm.limit, cold.limit) << demand << " " << tci << " " << tei << " " << g << " " << hint;
+          EXPECT_NEAR(warm.evaporating_C, cold.evaporating_C, 1e-10);
+          EXPECT_NEAR(warm.condensing_C, cold.condensing_C, 1e-10);
+          EXPECT_NEAR(warm.power_W, cold.power_W, 1e-7 * std::max(1.0, cold.power_W));
+          ++compared;
+        }
+      }
+  EXPECT_EQ(compared, 3 * 5 * 3 * 6);
+}
+
 TEST(HeatPumpCycle, SmoothEnoughForFiniteDifferenceJacobians) {
   // The ODE solver differentiates the law by finite differences with steps
   // near 1e-6 K: a difference quotient at that step must match one at 1e-3 K.
