@@ -15,6 +15,7 @@ add_library(tmsarch_study STATIC
   CoverageFigures.h CoverageFigures.cpp
   EnumerationFiles.h EnumerationFiles.cpp
   ResultsFiles.h ResultsFiles.cpp
+  ScenarioResultKeys.h ScenarioResultKeys.cpp
   DirectoryLock.h DirectoryLock.cpp
   StudyDirectory.h StudyDirectory.cpp
   ScenarioCycles.h ScenarioCycles.cpp

@@ -24,6 +24,7 @@
 #include "core/study/PremiseCheck.h"
 #include "core/study/ScenarioExplanation.h"
 #include "core/study/ScenarioQuantities.h"
+#include "core/study/ScenarioResultKeys.h"
 #include "core/study/ScreeningFunnel.h"
 #include "core/study/StudyMetrics.h"
 #include "core/study/TextJoin.h"
@@ -271,22 +272,10 @@ json scenarioResultToJson(const ScenarioResult& r) {
   if (r.kind == Scenario::Kind::Fixed) j["mode"] = r.mode;
   j["status"] = r.ok ? "ok" : "failed";
   j["error"] = r.ok ? json(nullptr) : json(r.error);
-  auto metric = [&](double v) { return r.ok ? number(v) : json(nullptr); };
-  j["delta_T_cabin"] = metric(r.deltaT_cabin_K);
-  j["delta_T_battery"] = metric(r.deltaT_battery_K);
-  j["battery_rise"] = metric(r.batteryRise_K);
-  j["energy_kWh"] = metric(r.energy_kWh);
+  for (const ScenarioResultNumber& n : scenarioResultNumbers())
+    j[std::string(n.key)] = r.ok ? number(r.*n.member) : json(nullptr);
   j["t_heat_s"] = r.ok ? optionalNumber(r.tHeat_s) : json(nullptr);
   j["modes_visited"] = r.modesVisited;
-  j["compressor_energy_kWh"] = metric(r.compressorEnergy_kWh);
-  j["pump_energy_kWh"] = metric(r.pumpEnergy_kWh);
-  j["heater_energy_kWh"] = metric(r.heaterEnergy_kWh);
-  j["fan_energy_kWh"] = metric(r.fanEnergy_kWh);
-  j["t_comfort_C"] = metric(r.tComfort_C);
-  j["mean_cop"] = metric(r.meanCop);
-  j["energy_balance_residual"] = metric(r.energyBalanceResidual);
-  j["audit_residual"] = metric(r.auditResidual);
-  j["final_soc"] = metric(r.finalSoc);
   j["breakdown"] = r.ok ? breakdownJson(r.breakdown) : json(nullptr);
   json modes = json::array();
   if (r.ok)

@@ -21,6 +21,7 @@
 #include "core/study/FrontExplanation.h"
 #include "core/study/ParallelFor.h"
 #include "core/study/ResultsFiles.h"
+#include "core/study/ScenarioResultKeys.h"
 
 namespace tmsarch {
 namespace {
@@ -297,23 +298,13 @@ ScenarioResult readScenario(const Project& project, const Fields& f, const json&
   if (status != "ok" && status != "failed") refuse(file, ptr + "/status", "expected \"ok\" or \"failed\"");
   r.ok = status == "ok";
   r.error = f.optionalString(s, ptr, "error").value_or("");
-  r.deltaT_cabin_K = f.metric(s, ptr, "delta_T_cabin");
-  r.deltaT_battery_K = f.metric(s, ptr, "delta_T_battery");
-  r.batteryRise_K = f.metric(s, ptr, "battery_rise");
-  r.energy_kWh = f.metric(s, ptr, "energy_kWh");
+  for (const ScenarioResultNumber& n : scenarioResultNumbers()) {
+    const std::string key(n.key);
+    if (n.absentInOlderFiles && !f.optionalMember(s, key.c_str())) continue;
+    r.*n.member = f.metric(s, ptr, key.c_str());
+  }
   r.tHeat_s = f.optionalNumber(s, ptr, "t_heat_s");
   r.modesVisited = f.integers(s, ptr, "modes_visited");
-  r.compressorEnergy_kWh = f.metric(s, ptr, "compressor_energy_kWh");
-  r.pumpEnergy_kWh = f.metric(s, ptr, "pump_energy_kWh");
-  r.heaterEnergy_kWh = f.metric(s, ptr, "heater_energy_kWh");
-  r.fanEnergy_kWh = f.metric(s, ptr, "fan_energy_kWh");
-  r.tComfort_C = f.metric(s, ptr, "t_comfort_C");
-  r.meanCop = f.metric(s, ptr, "mean_cop");
-  r.energyBalanceResidual = f.metric(s, ptr, "energy_balance_residual");
-  // Written by every version that writes the per-mode metrics; absent in
-  // older files, where they stay 0 as before.
-  if (f.optionalMember(s, "audit_residual")) r.auditResidual = f.metric(s, ptr, "audit_residual");
-  if (f.optionalMember(s, "final_soc")) r.finalSoc = f.metric(s, ptr, "final_soc");
   if (const json* b = f.optionalMember(s, "breakdown"); b && !b->is_null())
     r.breakdown = readBreakdown(f, *b, ptr + "/breakdown");
   r.modes = readModeMetrics(f, s, ptr);

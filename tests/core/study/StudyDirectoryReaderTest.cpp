@@ -11,6 +11,7 @@
 #include "core/model/AtomicFile.h"
 #include "core/model/ProjectFile.h"
 #include "core/study/ResultsFiles.h"
+#include "core/study/ScenarioResultKeys.h"
 #include "core/study/StudyDirectoryReader.h"
 #include "tests/core/study/SyntheticStudy.h"
 
@@ -80,6 +81,8 @@ void expectSameScenario(const ScenarioResult& a, const ScenarioResult& b) {
     EXPECT_EQ(a.finalSoc, b.finalSoc);
     EXPECT_NE(b.finalSoc, 0);
     EXPECT_EQ(a.service, b.service);  // the band metrics (docs/method.md#service)
+    // Every plain number the writer and the reader share a key for.
+    for (const ScenarioResultNumber& n : scenarioResultNumbers()) EXPECT_EQ(a.*n.member, b.*n.member) << n.key;
   } else {
     EXPECT_EQ(b.energy_kWh, 0);
     EXPECT_FALSE(b.tHeat_s);

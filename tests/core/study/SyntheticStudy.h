@@ -102,6 +102,11 @@ inline StudyResult syntheticStudy(const Project& p) {
         sr.auditResidual = 0.0005;
         sr.finalSoc = 0.75 - 0.05 * k;
         sr.compressorEnergy_kWh = 0.4;
+        sr.pumpEnergy_kWh = 0.03125;
+        sr.heaterEnergy_kWh = 0.0625 * k;
+        sr.fanEnergy_kWh = 0.015625;
+        sr.tComfort_C = s.cabin0_C + 0.9 * (s.cabinSetpoint_C - s.cabin0_C);
+        sr.energyBalanceResidual = 0.000125;
         sr.meanCop = 2.5 - 0.5 * k;
         // The pack reached in the first architecture only; no drivetrain target.
         sr.service.battery.applies = true;
