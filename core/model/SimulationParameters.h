@@ -49,10 +49,16 @@ struct HeatPumpParameters {
   double max_speed_rpm = 8500;                // compressor speed at demand 1
   double volumetric_efficiency = 0.99;        // at pressure ratio 1 ...
   double volumetric_efficiency_slope = 0.04;  // ... falling by this per unit of (pressure ratio - 1)
-  double second_law_efficiency = 0.40;        // cooling COP / Carnot cooling COP between T_e and T_c
-  double max_condensing_C = 65;               // high-pressure limit
-  double min_evaporating_C = -30;             // low-pressure limit
-  double min_lift_K = 5;                      // smallest T_c - T_e the COP law is used with
+  // Compressor isentropic efficiency over the pressure ratio Pi (highest at
+  // the best ratio, falling as exp(-falloff * ln(Pi / best_ratio)^2)) and the
+  // motor and inverter efficiency; the work follows from R1234yf's properties.
+  double isentropic_efficiency = 0.665;
+  double isentropic_efficiency_best_ratio = 2.2;
+  double isentropic_efficiency_falloff = 0.317;
+  double motor_efficiency = 0.9;
+  double max_condensing_C = 65;    // high-pressure limit
+  double min_evaporating_C = -30;  // low-pressure limit
+  double min_lift_K = 5;           // smallest T_c - T_e the compressor work is computed with
   bool operator==(const HeatPumpParameters&) const = default;
 };
 

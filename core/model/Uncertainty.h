@@ -13,7 +13,7 @@ struct ParameterSpreads {
   double mass = 0.05;                  // vehicle mass and battery pack mass
   double heat_capacity = 0.10;         // lumped heat capacities (*_J_per_K) of the components
   double pump_head = 0.10;             // shut-off head of every pump
-  double heat_pump_efficiency = 0.10;  // second-law efficiency of the heat pump
+  double heat_pump_efficiency = 0.10;  // peak isentropic efficiency of the compressor
   bool operator==(const ParameterSpreads&) const = default;
 };
 

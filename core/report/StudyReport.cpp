@@ -120,7 +120,10 @@ ReportTable parametersTable(const Project& p) {
       {"line length", fixedDecimals(s.lines.length_m, 2) + " m"},
       {"line loss", fixedDecimals(s.lines.loss_ua_W_per_K, 2) + " W/K"},
       {"heat pump max power", fixedDecimals(s.heatPump.max_power_W, 0) + " W"},
-      {"second-law efficiency", fixedDecimals(s.heatPump.second_law_efficiency, 2)},
+      {"compressor isentropic efficiency (peak at ratio) / motor",
+       fixedDecimals(s.heatPump.isentropic_efficiency, 3) + " at " +
+           fixedDecimals(s.heatPump.isentropic_efficiency_best_ratio, 1) + " / " +
+           fixedDecimals(s.heatPump.motor_efficiency, 2)},
       {"compressor displacement / speed",
        fixedDecimals(s.heatPump.displacement_cm3, 0) + " cm3 / " + fixedDecimals(s.heatPump.max_speed_rpm, 0) + " rpm"},
       {"condensing max / evaporating min", fixedDecimals(s.heatPump.max_condensing_C, 0) + " / " +

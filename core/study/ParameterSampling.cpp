@@ -74,7 +74,7 @@ Project perturbedProject(const Project& project, std::uint64_t seed, int sample)
   auto& sp = p.parameters;
   perturbField(draws, schema::kVehicleFields, sp.vehicle, &VehicleParameters::mass_kg, s.mass);
   perturbField(draws, schema::kLineFields, sp.lines, &LineParameters::loss_ua_W_per_K, s.ua);
-  perturbField(draws, schema::kHeatPumpFields, sp.heatPump, &HeatPumpParameters::second_law_efficiency,
+  perturbField(draws, schema::kHeatPumpFields, sp.heatPump, &HeatPumpParameters::isentropic_efficiency,
                s.heat_pump_efficiency);
   return p;
 }

@@ -4,27 +4,27 @@
 #include <cmath>
 
 namespace tmsarch {
-namespace {
 
-CompressorParameters compressorOf(const HeatPumpParameters& p) {
+CompressorParameters compressorParameters(const HeatPumpParameters& p) {
   CompressorParameters c;
   c.max_power_W = p.max_power_W;
   c.displacement_cm3 = p.displacement_cm3;
   c.max_speed_rpm = p.max_speed_rpm;
   c.volumetric_efficiency_nominal = p.volumetric_efficiency;
   c.volumetric_efficiency_slope = p.volumetric_efficiency_slope;
-  c.second_law_efficiency = p.second_law_efficiency;
+  c.isentropic_efficiency_peak = p.isentropic_efficiency;
+  c.isentropic_best_ratio = p.isentropic_efficiency_best_ratio;
+  c.isentropic_falloff = p.isentropic_efficiency_falloff;
+  c.motor_efficiency = p.motor_efficiency;
   c.max_condensing_C = p.max_condensing_C;
   c.min_evaporating_C = p.min_evaporating_C;
   c.min_lift_K = p.min_lift_K;
   return c;
 }
 
-}  // namespace
-
 HeatPump::HeatPump(const HeatPumpParameters& p, std::vector<Exchanger> condensers, std::vector<Exchanger> chillers,
                    const CoolantNetwork& coolant)
-    : compressor_(compressorOf(p)),
+    : compressor_(compressorParameters(p)),
       condensers_(std::move(condensers)),
       chillers_(std::move(chillers)),
       coolant_(coolant) {}

@@ -10,6 +10,9 @@
 
 namespace tmsarch {
 
+// The compressor of the project's heat-pump parameters.
+CompressorParameters compressorParameters(const HeatPumpParameters& p);
+
 // The vapour-compression heat pump as a device (docs/method.md#heat-pump):
 // one refrigerant cycle condensing in every LCC and evaporating in every
 // chiller of the plant. Each exchanger passes epsilon-NTU heat between the

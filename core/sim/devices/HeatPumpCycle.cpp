@@ -13,37 +13,42 @@
 //   condenser as saturated liquid at T_c (no superheat, no subcooling): the
 //   two are a few kelvin in a tuned automotive loop and would need a valve
 //   controller model of their own; their effects on capacity are small next
-//   to the uncertainty of the volumetric and second-law efficiencies.
+//   to the uncertainty of the volumetric and isentropic efficiencies.
 // - Each exchanger side holds the refrigerant at one saturation temperature,
 //   so the coolant-side effectiveness law Q = G (T_in - T_sat) is exact for
 //   it; superheat and subcooling zones are neglected as above.
-// - The compressor work comes from a second-law efficiency on the cooling
-//   COP, not from an isentropic efficiency and a superheated discharge state:
-//   that needs no superheated-vapour properties and keeps the law a smooth
-//   function of T_e and T_c. The lift guard keeps the COP finite when the
-//   condensing temperature approaches or falls below the evaporating one.
+// - The compressor work is the isentropic enthalpy rise from the suction
+//   state to the condensing pressure (R1234yf's equation of state, tabulated)
+//   over an isentropic efficiency that depends on the pressure ratio and a
+//   motor-and-inverter efficiency. The scroll maps this rests on vary by a
+//   few per cent with speed inside their tested range and say nothing above
+//   it, so the efficiency is a function of the pressure ratio alone; that
+//   keeps the work per kg a function of T_e and T_c only. The lift guard
+//   computes the work for a lift of at least min_lift_K, so a compressor
+//   always does work.
 // - Capacity follows from the swept volume, the suction (saturated vapour)
 //   density and a volumetric efficiency falling with the pressure ratio.
 //
 // Solution: at a given T_e the evaporator balance fixes Q_e = G_e (T_e,in -
-// T_e), and the condenser balance G_c (T_c - T_c,in) = Q_e (1 + lift /
-// (eta T_e)) is linear in T_c on either side of the lift guard, so T_c(T_e)
-// is explicit. The speed that produces that Q_e, s(T_e) = Q_e / (m_r dh per
-// unit speed), falls monotonically as T_e rises (less Q_e, more suction
-// density, smaller pressure ratio, larger dh), and so do T_c(T_e) and P(T_e).
-// Each limit (T_e >= min, T_c <= max, P <= max) is therefore a lower bound on
-// T_e, and the operating T_e is the largest of these bounds and the T_e of
-// the requested speed; only the latter needs a root search through the
-// refrigerant properties.
+// T_e), and the condenser balance G_c (T_c - T_c,in) = Q_e (1 + w(T_e, T_c)),
+// w = work per unit refrigeration effect, fixes T_c(T_e) by an inner root
+// search (w rises with T_c; from T_c,in + Q_e / G_c, where the residual is the
+// work, up to the high-pressure cut-out). The speed that produces that Q_e,
+// s(T_e) = Q_e / (m_r dh per unit speed), falls monotonically as T_e rises
+// (less Q_e, more suction density, smaller pressure ratio, larger dh), and so
+// do T_c(T_e) and P(T_e). Each limit (T_e >= min, T_c <= max, P <= max) is
+// therefore a lower bound on T_e, and the operating T_e is the largest of
+// these bounds and the T_e of the requested speed.
 //
 // What less coolant flow (a lower G) does, as the tests pin down: it never
 // raises the chiller heat Q_e; at the power limit it lowers both the
 // condenser heat and the COP; at equal speed a lower G_c never raises the
 // COP above the lift guard. It is not monotone everywhere, and should not be
-// asserted as such: at equal speed with a weak chiller side a lower G_c can
-// raise Q_c slightly (<= 0.3 %: the extra work outweighs the lost Q_e), and
-// at a cut-out a lower G on either side lowers the speed, hence the lift,
-// and gives a better part-load COP.
+// asserted as such: at a cut-out a lower G on either side lowers the speed,
+// hence the lift and the pressure ratio, and gives a better part-load COP
+// (more so than under a fixed fraction of Carnot, since the isentropic
+// efficiency rises as the ratio falls); and with a condenser far weaker than
+// its chiller side the condenser balance folds (see Cycle::feasibility).
 
 namespace tmsarch {
 namespace {
@@ -129,42 +134,82 @@ std::optional<double> fallingRootNear(const F& f, double lo, double hi, double g
   }
 }
 
+// The compression as a function of T_e and the T_c the work is computed
+// with (the lift guard already applied): pressure ratio, isentropic rise and
+// electric work per kg.
+struct Work {
+  double lnRatio, workPerKg;
+};
+// c is the saturation state at tcWork; lnBest = ln(isentropic_best_ratio).
+Work work(const CompressorParameters& p, double lnBest, const r1234yf::SaturationLogs& e,
+          const r1234yf::SaturationLogs& c, double te, double tcWork) {
+  const double lnRatio = c.lnPressure_Pa - e.lnPressure_Pa;
+  const double rise = r1234yf::isentropicRisePerLogRatio_J_per_kg(te, tcWork) * lnRatio;
+  const double offBest = lnRatio - lnBest;
+  const double etaIs = p.isentropic_efficiency_peak * std::exp(-p.isentropic_falloff * offBest * offBest);
+  return {lnRatio, rise / (etaIs * p.motor_efficiency)};
+}
+
 class Cycle {
  public:
   Cycle(const CompressorParameters& p, const ExchangerSide& condenser, const ExchangerSide& evaporator)
-      : eta_(p.second_law_efficiency),
+      : p_(p),
         lift_(std::max(p.min_lift_K, kSmallestLift_K)),
+        lnBest_(std::log(p.isentropic_best_ratio)),
         gc_(condenser.conductance_W_per_K),
         tci_(condenser.inlet_C),
         ge_(evaporator.conductance_W_per_K),
         tei_(evaporator.inlet_C),
-        etaNominal_(p.volumetric_efficiency_nominal),
-        etaSlope_(p.volumetric_efficiency_slope),
+        maxCondensing_(std::min(p.max_condensing_C, r1234yf::kMaxTemperature_C)),
         sweptAtFullSpeed_m3_per_s_(p.displacement_cm3 * 1e-6 * p.max_speed_rpm / 60.0) {}
 
   double evaporatorHeat(double te) const { return ge_ * (tei_ - te); }
 
+  // Compressor input per unit chiller heat at (te, tc): electric work per kg
+  // over the refrigeration effect h_g(T_e) - h_f(T_c).
+  double workRatio(const r1234yf::SaturationLogs& e, double te, double tc) const {
+    // One property look-up serves both the liquid enthalpy and, above the
+    // lift guard (the usual case), the condensing pressure.
+    const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
+    const double effect = e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg;
+    const double tcWork = te + lift_;
+    const double w = tc >= tcWork ? work(p_, lnBest_, e, c, te, tc).workPerKg
+                                  : work(p_, lnBest_, e, r1234yf::saturationLogs(tcWork), te, tcWork).workPerKg;
+    return w / effect;
+  }
+
+  // Whether the condenser can balance at te: the smallest condenser
+  // residual (heat the cycle must reject minus heat the coolant takes) over
+  // T_c from T_c,in + Q_e / G_c to the high-pressure cut-out, <= 0 exactly
+  // when a balance exists below the cut-out. Falls as te rises (less chiller
+  // heat and less lift at every T_c, and a wider range). The residual is
+  // convex in T_c: the work per unit chiller heat grows ever faster with the
+  // pressure ratio. Usually it still falls at the cut-out, and its value
+  // there is the minimum; with a condenser far weaker than its chiller side
+  // it turns upwards before the cut-out, and the minimum is interior (a fold:
+  // beyond it the compressor work outgrows what the condenser rejects).
+  double feasibility(double te) const { return lowestExcess(r1234yf::saturationLogs(te), te).value; }
+
   // Condensing temperature from the condenser balance at evaporating
-  // temperature te; +infinity where the compressor work would grow faster
-  // with T_c than the condenser can reject (no steady state).
+  // temperature te: the smallest T_c that balances (the stable branch), by a
+  // bracketed root search between the start of the range and the minimum of
+  // the residual. Where nothing balances (te below the condensing bound, or
+  // at the bound by round-off of its location) it is the T_c of the smallest
+  // residual, the nearest to a balance; so T_c(T_e) is continuous.
   double condensing(double te) const {
-    const double qe = evaporatorHeat(te);
-    const double k = qe / (eta_ * (te + kKelvin));  // dP/dT_c above the lift guard
-    const double guarded = tci_ + (qe + k * lift_) / gc_;
-    if (guarded - te <= lift_) return guarded;
-    if (gc_ <= k) return std::numeric_limits<double>::infinity();
-    return (gc_ * tci_ + qe - k * te) / (gc_ - k);
+    const r1234yf::SaturationLogs e = r1234yf::saturationLogs(te);
+    // At lo the coolant takes only Q_e, so the residual there is the work.
+    const double lo = tci_ + evaporatorHeat(te) / gc_;
+    if (!(lo < maxCondensing_)) return maxCondensing_;
+    const double flo = excess(e, te, lo);
+    if (!(flo > 0)) return lo;
+    const Minimum m = lowestExcess(e, te);
+    if (!(m.value < 0)) return m.tc;
+    return fallingRoot([&](double tc) { return excess(e, te, tc); }, lo, flo, m.tc, m.value);
   }
 
   double power(double te, double tc) const {
-    return evaporatorHeat(te) * std::max(tc - te, lift_) / (eta_ * (te + kKelvin));
-  }
-
-  // Condenser balance residual at a fixed condensing temperature tc: heat the
-  // cycle must reject minus heat the coolant takes. Falls as te rises.
-  double condenserExcess(double te, double tc) const {
-    const double qe = evaporatorHeat(te);
-    return qe * (1 + std::max(tc - te, lift_) / (eta_ * (te + kKelvin))) - gc_ * (tc - tci_);
+    return evaporatorHeat(te) * workRatio(r1234yf::saturationLogs(te), te, tc);
   }
 
   // Refrigerant mass flow per unit speed share and the refrigeration effect.
@@ -175,13 +220,44 @@ class Cycle {
     const r1234yf::SaturationLogs e = r1234yf::saturationLogs(te);
     const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
     const double ratio = std::exp(c.lnPressure_Pa - e.lnPressure_Pa);
-    const double etaV = std::clamp(etaNominal_ - etaSlope_ * (ratio - 1), 0.3, 1.0);
+    const double etaV =
+        std::clamp(p_.volumetric_efficiency_nominal - p_.volumetric_efficiency_slope * (ratio - 1), 0.3, 1.0);
     const double density = std::exp(e.lnVapourDensity_kg_per_m3);
     return {etaV * density * sweptAtFullSpeed_m3_per_s_, e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg};
   }
 
  private:
-  double eta_, lift_, gc_, tci_, ge_, tei_, etaNominal_, etaSlope_, sweptAtFullSpeed_m3_per_s_;
+  double excess(const r1234yf::SaturationLogs& e, double te, double tc) const {
+    const double qe = evaporatorHeat(te);
+    return qe * (1 + workRatio(e, te, tc)) - gc_ * (tc - tci_);
+  }
+
+  struct Minimum {
+    double tc, value;
+  };
+  // See feasibility(). Whether the residual still falls at the cut-out is
+  // judged over a fixed 1e-4 K, so the answer depends on the arguments only;
+  // an interior minimum is found by golden section to 1e-10 K.
+  Minimum lowestExcess(const r1234yf::SaturationLogs& e, double te) const {
+    const double lo = tci_ + evaporatorHeat(te) / gc_, hi = maxCondensing_;
+    const double fhi = excess(e, te, hi);
+    if (!(lo < hi) || excess(e, te, hi - 1e-4) >= fhi) return {hi, fhi};
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double a = lo, b = hi, x1 = b - g * (b - a), x2 = a + g * (b - a);
+    double f1 = excess(e, te, x1), f2 = excess(e, te, x2);
+    while (b - a > 1e-10) {
+      if (f1 < f2) {
+        b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = excess(e, te, x1);
+      } else {
+        a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = excess(e, te, x2);
+      }
+    }
+    const double x = 0.5 * (a + b);
+    return {x, excess(e, te, x)};
+  }
+
+  const CompressorParameters& p_;
+  double lift_, lnBest_, gc_, tci_, ge_, tei_, maxCondensing_, sweptAtFullSpeed_m3_per_s_;
 };
 
 HeatPumpPoint stopped(HeatPumpLimit limit) {
@@ -214,10 +290,10 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
   // condenser balance has no solution.
   double lowest = minEvaporating;
   HeatPumpLimit limit = HeatPumpLimit::Evaporating;
-  const double excessAtLowest = cycle.condenserExcess(lowest, maxCondensing);
+  const double excessAtLowest = cycle.feasibility(lowest);
   if (excessAtLowest > 0) {
-    lowest = fallingRoot([&](double te) { return cycle.condenserExcess(te, maxCondensing); }, lowest, excessAtLowest,
-                         tei, cycle.condenserExcess(tei, maxCondensing));
+    lowest = fallingRoot([&](double te) { return cycle.feasibility(te); }, lowest, excessAtLowest, tei,
+                         cycle.feasibility(tei));
     limit = HeatPumpLimit::Condensing;
   }
 
@@ -256,6 +332,19 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
   return point;
 }
 
+double isentropicEfficiency(const CompressorParameters& p, double pressureRatio) {
+  const double offBest = std::log(pressureRatio / p.isentropic_best_ratio);
+  return p.isentropic_efficiency_peak * std::exp(-p.isentropic_falloff * offBest * offBest);
+}
+
+double compressorWork_J_per_kg(const CompressorParameters& p, double evaporating_C, double condensing_C) {
+  const double lift = std::max(p.min_lift_K, kSmallestLift_K);
+  const double tcWork = std::max(condensing_C, evaporating_C + lift);
+  return work(p, std::log(p.isentropic_best_ratio), r1234yf::saturationLogs(evaporating_C),
+              r1234yf::saturationLogs(tcWork), evaporating_C, tcWork)
+      .workPerKg;
+}
+
 std::string compressorParametersError(const CompressorParameters& p) {
   std::ostringstream out;
   auto require = [&out](bool ok, const char* field, double value, const char* fix) {
@@ -268,8 +357,14 @@ std::string compressorParametersError(const CompressorParameters& p) {
           p.volumetric_efficiency_nominal, "use a value in (0, 1]");
   require(p.volumetric_efficiency_slope >= 0, "volumetric_efficiency_slope", p.volumetric_efficiency_slope,
           "use a value >= 0 (efficiency falls with the pressure ratio)");
-  require(p.second_law_efficiency > 0 && p.second_law_efficiency < 1, "second_law_efficiency", p.second_law_efficiency,
-          "use a value in (0, 1); 0.3-0.5 is typical");
+  require(p.isentropic_efficiency_peak > 0 && p.isentropic_efficiency_peak <= 1, "isentropic_efficiency",
+          p.isentropic_efficiency_peak, "use a value in (0, 1]; 0.6-0.7 is typical of a scroll");
+  require(p.isentropic_best_ratio >= 1, "isentropic_efficiency_best_ratio", p.isentropic_best_ratio,
+          "use a pressure ratio of 1 or more; 2-3 is typical of a scroll");
+  require(p.isentropic_falloff >= 0, "isentropic_efficiency_falloff", p.isentropic_falloff,
+          "use a value >= 0 (0 keeps the efficiency constant)");
+  require(p.motor_efficiency > 0 && p.motor_efficiency <= 1, "motor_efficiency", p.motor_efficiency,
+          "use a value in (0, 1]; about 0.9 for motor and inverter");
   require(p.min_evaporating_C >= r1234yf::kMinTemperature_C, "min_evaporating_C", p.min_evaporating_C,
           "the R1234yf table starts at -40 degC; use -40 or more");
   require(p.max_condensing_C <= r1234yf::kMaxTemperature_C, "max_condensing_C", p.max_condensing_C,

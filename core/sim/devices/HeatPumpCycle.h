@@ -21,11 +21,17 @@ struct CompressorParameters {
   // re-expansion of the clearance gas grows with the pressure ratio.
   double volumetric_efficiency_nominal = 0.92;
   double volumetric_efficiency_slope = 0.03;
-  // Cycle second-law efficiency, on the cooling side: COP_cool = eta * T_e / (T_c - T_e).
-  double second_law_efficiency = 0.45;
+  // Isentropic efficiency of the compression, a function of the pressure
+  // ratio Pi = p_c / p_e alone: eta_is = peak * exp(-falloff * ln(Pi / best_ratio)^2),
+  // highest where Pi matches the scroll's built-in ratio and falling on
+  // either side (over- and under-compression, leakage).
+  double isentropic_efficiency_peak = 0.665;
+  double isentropic_best_ratio = 2.2;
+  double isentropic_falloff = 0.317;
+  double motor_efficiency = 0.9;   // shaft power / electric input, motor and inverter
   double max_condensing_C = 65;    // high-pressure cut-out
   double min_evaporating_C = -30;  // low-pressure cut-out
-  double min_lift_K = 5;           // T_c - T_e used for the COP is never below this
+  double min_lift_K = 5;           // T_c - T_e the compressor work is computed with is never below this
 };
 
 // One refrigerant-to-coolant side, lumped over every exchanger of that side:
@@ -65,6 +71,14 @@ struct HeatPumpPoint {
 HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const ExchangerSide& condenser,
                             const ExchangerSide& evaporator,
                             double evaporatingHint = std::numeric_limits<double>::quiet_NaN());
+
+// The isentropic efficiency at the pressure ratio p_c / p_e.
+double isentropicEfficiency(const CompressorParameters& p, double pressureRatio);
+
+// Electric input per kg of refrigerant compressed from saturated vapour at
+// T_e to the saturation pressure at max(T_c, T_e + min_lift_K):
+// (h_2s - h_1) / (eta_is * motor_efficiency).
+double compressorWork_J_per_kg(const CompressorParameters& p, double evaporating_C, double condensing_C);
 
 // Empty when the parameters make a working compressor, else one sentence
 // naming the first bad field, its value and the fix, for the caller to

@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
+
+#include "core/sim/devices/R1234yfCompressionTable.h"
 
 namespace tmsarch::r1234yf {
 namespace {
@@ -88,6 +91,63 @@ const Table& table() {
   return t;
 }
 
+// The isentropic-compression quotient psi(T_e, T_c) as one bicubic Hermite
+// patch per grid cell, from node values, first derivatives along each axis
+// and the cross derivative. The derivatives are central differences (three-
+// point one-sided at the edges) in grid units: psi is smooth and varies by a
+// few per cent over the whole grid, so nothing needs limiting, and shared
+// node data make the patches C1 across cell edges.
+struct CompressionTable {
+  static constexpr std::size_t kN = detail::kCompression.size();
+  // cell[i][j][4 m + n]: coefficient of t^m u^n, t along T_e, u along T_c.
+  std::array<std::array<std::array<double, 16>, kN - 1>, kN - 1> cell{};
+  CompressionTable() {
+    using Grid = std::array<std::array<double, kN>, kN>;
+    auto derivative = [](auto&& at, std::size_t k) {
+      if (k == 0) return 0.5 * (-3 * at(0) + 4 * at(1) - at(2));
+      if (k == kN - 1) return 0.5 * (3 * at(kN - 1) - 4 * at(kN - 2) + at(kN - 3));
+      return 0.5 * (at(k + 1) - at(k - 1));
+    };
+    Grid f{}, fx{}, fy{}, fxy{};
+    for (std::size_t i = 0; i < kN; ++i)
+      for (std::size_t j = 0; j < kN; ++j) f[i][j] = detail::kCompression[i][j].psi_J_per_kg;
+    for (std::size_t i = 0; i < kN; ++i)
+      for (std::size_t j = 0; j < kN; ++j) {
+        fx[i][j] = derivative([&](std::size_t k) { return f[k][j]; }, i);
+        fy[i][j] = derivative([&](std::size_t k) { return f[i][k]; }, j);
+      }
+    for (std::size_t i = 0; i < kN; ++i)
+      for (std::size_t j = 0; j < kN; ++j) fxy[i][j] = derivative([&](std::size_t k) { return fy[k][j]; }, i);
+    constexpr double m[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
+    for (std::size_t i = 0; i + 1 < kN; ++i)
+      for (std::size_t j = 0; j + 1 < kN; ++j) {
+        const double g[4][4] = {{f[i][j], f[i][j + 1], fy[i][j], fy[i][j + 1]},
+                                {f[i + 1][j], f[i + 1][j + 1], fy[i + 1][j], fy[i + 1][j + 1]},
+                                {fx[i][j], fx[i][j + 1], fxy[i][j], fxy[i][j + 1]},
+                                {fx[i + 1][j], fx[i + 1][j + 1], fxy[i + 1][j], fxy[i + 1][j + 1]}};
+        for (int a = 0; a < 4; ++a)
+          for (int b = 0; b < 4; ++b) {
+            double sum = 0;
+            for (int k = 0; k < 4; ++k)
+              for (int l = 0; l < 4; ++l) sum += m[a][k] * g[k][l] * m[b][l];
+            cell[i][j][4 * a + b] = sum;
+          }
+      }
+  }
+};
+
+const CompressionTable& compressionTable() {
+  static const CompressionTable t;
+  return t;
+}
+
+// Grid coordinate of a temperature: the cell index and the offset in it.
+std::pair<std::size_t, double> gridCell(double temperature_C) {
+  const double x = (std::clamp(temperature_C, kMinTemperature_C, kMaxTemperature_C) - kMinTemperature_C) / kStep_K;
+  const std::size_t k = std::min(static_cast<std::size_t>(x), kNodeCount - 2);
+  return {k, x - static_cast<double>(k)};
+}
+
 }  // namespace
 
 SaturationLogs saturationLogs(double temperature_C) {
@@ -119,6 +179,17 @@ double liquidEnthalpy_J_per_kg(double temperature_C) {
 }
 double vapourEnthalpy_J_per_kg(double temperature_C) {
   return saturationLogs(temperature_C).vapourEnthalpy_J_per_kg;
+}
+
+double isentropicRisePerLogRatio_J_per_kg(double evaporating_C, double condensing_C) {
+  if (std::isnan(evaporating_C) || std::isnan(condensing_C)) return evaporating_C + condensing_C;
+  const auto [i, t] = gridCell(evaporating_C);
+  const auto [j, u] = gridCell(condensing_C);
+  const std::array<double, 16>& a = compressionTable().cell[i][j];
+  double value = 0;
+  for (int m = 3; m >= 0; --m)
+    value = value * t + (a[4 * m] + u * (a[4 * m + 1] + u * (a[4 * m + 2] + u * a[4 * m + 3])));
+  return value;
 }
 
 }  // namespace tmsarch::r1234yf

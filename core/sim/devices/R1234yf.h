@@ -48,4 +48,18 @@ double vapourDensity_kg_per_m3(double temperature_C);
 double liquidEnthalpy_J_per_kg(double temperature_C);
 double vapourEnthalpy_J_per_kg(double temperature_C);
 
+// Isentropic compression of saturated vapour at the evaporating temperature
+// T_e to the saturation pressure of the condensing temperature T_c, from the
+// same equation of state (generated table R1234yfCompressionTable.h, by
+// r1234yf_compression.py beside it): the enthalpy rise divided by
+// ln(p_sat(T_c) / p_sat(T_e)), so that the rise itself is this times the
+// difference of the two lnPressure_Pa of SaturationLogs and vanishes exactly
+// at zero lift. The quotient is smooth and nearly flat (16-18 kJ/kg), so a C1
+// bicubic Hermite interpolation on the 5 K grid reproduces the equation of
+// state to about 0.01 %. Both temperatures are clamped to [-40, 80] degC.
+// Where the isentrope ends inside the two-phase dome (R1234yf's
+// saturated-vapour entropy rises with temperature between about -10 and
+// 60 degC) the end state is the wet mixture.
+double isentropicRisePerLogRatio_J_per_kg(double evaporating_C, double condensing_C);
+
 }  // namespace tmsarch::r1234yf

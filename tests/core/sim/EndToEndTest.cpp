@@ -60,8 +60,13 @@ void expectSecondLaw(const Project& project, const ScenarioResult& r) {
     ASSERT_LT(te[i], chlOut[i]) << r.scenario << " t=" << i;
     const double tcK = tc[i] + kKelvin, teK = te[i] + kKelvin;
     ASSERT_LT(cop[i], tcK / (tcK - teK)) << r.scenario << " t=" << i;  // Carnot
-    ASSERT_LE(cop[i], 1.0 + hp.second_law_efficiency * teK / std::max(tcK - teK, hp.min_lift_K) + 1e-9)
-        << r.scenario << " t=" << i;
+    // Against the coolant the heat pump serves: no heating COP above 0.7 of
+    // Carnot between the LCC and chiller outlets (the best published
+    // automotive units reach about half of it, resources/calibration.md).
+    const double hotK = lccOut[i] + kKelvin, coldK = chlOut[i] + kKelvin;
+    if (hotK > coldK) {
+      ASSERT_LE(cop[i], 0.7 * hotK / (hotK - coldK)) << r.scenario << " t=" << i;
+    }
     ASSERT_LE(tc[i], hp.max_condensing_C + 1e-6);
     ASSERT_GE(te[i], hp.min_evaporating_C - 1e-6);
   }
@@ -115,7 +120,11 @@ TEST_P(EnumeratedArchitecture, WeakerPumpsNeverHeatBetter) {
     EXPECT_LE(half.breakdown.toCabin_kWh + half.breakdown.toBattery_kWh,
               full.breakdown.toCabin_kWh + full.breakdown.toBattery_kWh + 1e-3)
         << name;
-    EXPECT_LE(half.meanCop, full.meanCop + 1e-3) << name;
+    // The COP may rise by a hair where less flow lowers the speed, hence the
+    // pressure ratio, at which the compressor's isentropic efficiency is
+    // better (docs/method.md#heat-pump, the part-load case): 0.08 % in mode 5
+    // of these architectures; the heat delivered above still does not rise.
+    EXPECT_LE(half.meanCop, full.meanCop * 1.002) << name;
   }
 }
 

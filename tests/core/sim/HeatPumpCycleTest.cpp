@@ -58,7 +58,7 @@ double massFlow(const CompressorParameters& p, double s, double te, double tc) {
 
 TEST(HeatPumpCycle, EveryGridPointBalancesAndRespectsTheLimits) {
   const CompressorParameters p;
-  int points = 0, bySpeed = 0, byCondensing = 0, byEvaporating = 0;
+  int points = 0, bySpeed = 0, byCondensing = 0, byEvaporating = 0, byFold = 0;
   for (double tci = -20; tci <= 60; tci += 10)
     for (double tei = -25; tei <= 40; tei += 5)
       for (double gc : {50.0, 200.0, 800.0, 3000.0})
@@ -80,12 +80,11 @@ TEST(HeatPumpCycle, EveryGridPointBalancesAndRespectsTheLimits) {
             const double dh = r1234yf::vapourEnthalpy_J_per_kg(te) - r1234yf::liquidEnthalpy_J_per_kg(tc);
             EXPECT_LT(relative(r.massFlow_kg_per_s, massFlow(p, r.speedShare, te, tc)), 1e-9);
             EXPECT_LT(relative(r.evaporator_W, r.massFlow_kg_per_s * dh), 1e-9);
-            // Second law: the cooling COP is eta_II of Carnot (less under the
-            // lift guard), so the heating COP 1 + COP_cool stays strictly
-            // below the Carnot heating COP.
+            // The compressor: its work per kg over the refrigeration effect
+            // gives the cooling COP, and the heating COP 1 + COP_cool stays
+            // strictly below the Carnot heating COP.
             const double lift = tc - te;
-            const double carnotCooling = (te + kKelvin) / std::max(lift, p.min_lift_K);
-            EXPECT_LT(relative(r.coolingCop(), p.second_law_efficiency * carnotCooling), 1e-12);
+            EXPECT_LT(relative(r.power_W, r.massFlow_kg_per_s * compressorWork_J_per_kg(p, te, tc)), 1e-9);
             EXPECT_LT(relative(r.heatingCop(), 1 + r.coolingCop()), 1e-12);
             if (lift > 0) {
               EXPECT_LT(r.heatingCop(), (tc + kKelvin) / lift);
@@ -99,7 +98,11 @@ TEST(HeatPumpCycle, EveryGridPointBalancesAndRespectsTheLimits) {
               EXPECT_EQ(r.speedShare, demand);
               ++bySpeed;
             } else if (r.limit == HeatPumpLimit::Condensing) {
-              EXPECT_NEAR(tc, p.max_condensing_C, 1e-7);
+              // At the cut-out, or (a condenser far weaker than its chiller
+              // side) at the fold below it where the compressor work starts
+              // to outgrow what the condenser rejects.
+              EXPECT_LE(tc, p.max_condensing_C + 1e-7);
+              if (std::abs(tc - p.max_condensing_C) > 1e-7) ++byFold;
               ++byCondensing;
             } else if (r.limit == HeatPumpLimit::Evaporating) {
               EXPECT_NEAR(te, p.min_evaporating_C, 1e-7);
@@ -114,6 +117,7 @@ TEST(HeatPumpCycle, EveryGridPointBalancesAndRespectsTheLimits) {
   EXPECT_GT(bySpeed, 0);
   EXPECT_GT(byCondensing, 0);
   EXPECT_GT(byEvaporating, 0);
+  EXPECT_LT(byFold, byCondensing);
 }
 
 TEST(HeatPumpCycle, RaisingTheSpeedRaisesPowerAndLiftUntilALimitBinds) {
@@ -213,23 +217,24 @@ TEST(HeatPumpCycle, LessCondenserFlowAtEqualSpeedNeverRaisesTheCop) {
 
 TEST(HeatPumpCycle, WhereLessCoolantFlowGivesMoreHeat) {
   // Not a monotone law, and pinned here so that a change of it is noticed:
-  // (1) At equal speed with a weak chiller side, a weaker condenser can give
-  //     slightly more condenser heat: the extra compressor work outweighs the
-  //     small loss of chiller heat (at most 0.3 % on the grid above).
+  // (1) At equal speed with a weak chiller side, a weaker condenser adds
+  //     compressor work and loses chiller heat. Under the former law (a fixed
+  //     fraction of Carnot) the work won at this point and the condenser heat
+  //     rose by 0.3 %; with the isentropic work it no longer does (-0.3 %).
   const HeatPumpPoint weak = solve(0.05, -15, -10, 50, 50), strong = solve(0.05, -15, -10, 100, 50);
   ASSERT_EQ(weak.limit, HeatPumpLimit::Speed);
   ASSERT_EQ(strong.limit, HeatPumpLimit::Speed);
-  EXPECT_GT(weak.condenser_W, strong.condenser_W);
-  EXPECT_LT(weak.condenser_W, 1.003 * strong.condenser_W);
+  EXPECT_LT(weak.condenser_W, strong.condenser_W);
+  EXPECT_GT(weak.condenser_W, 0.99 * strong.condenser_W);
   EXPECT_LT(weak.heatingCop(), strong.heatingCop());
   // (2) At the low-pressure cut-out the chiller heat is fixed by T_e = min, so
   //     a weaker condenser only adds compressor work, and a weaker chiller
   //     lowers the speed and with it the lift: a better COP at part load.
-  const HeatPumpPoint hot = solve(1, -20, -15, 50, 100), cool = solve(1, -20, -15, 100, 100);
+  const HeatPumpPoint hot = solve(1, -20, -15, 200, 100), cool = solve(1, -20, -15, 400, 100);
   ASSERT_EQ(hot.limit, HeatPumpLimit::Evaporating);
   EXPECT_EQ(hot.evaporator_W, cool.evaporator_W);
   EXPECT_GT(hot.condenser_W, cool.condenser_W);
-  const HeatPumpPoint slow = solve(1, -20, -15, 100, 50), fast = solve(1, -20, -15, 100, 100);
+  const HeatPumpPoint slow = solve(1, -20, -15, 400, 50), fast = solve(1, -20, -15, 400, 100);
   ASSERT_EQ(slow.limit, HeatPumpLimit::Evaporating);
   EXPECT_LT(slow.speedShare, fast.speedShare);
   EXPECT_GT(slow.heatingCop(), fast.heatingCop());
@@ -255,7 +260,8 @@ BruteForce bruteForce(const CompressorParameters& p, double s, double tci, doubl
   for (int i = 0; i < 200; ++i) {
     const double tc = 0.5 * (lo + hi), te = evaporating(tc);
     const double qe = ge * (tei - te);
-    const double work = qe * std::max(tc - te, p.min_lift_K) / (p.second_law_efficiency * (te + kKelvin));
+    const double dh = r1234yf::vapourEnthalpy_J_per_kg(te) - r1234yf::liquidEnthalpy_J_per_kg(tc);
+    const double work = qe / dh * compressorWork_J_per_kg(p, te, tc);
     (gc * (tc - tci) - (qe + work) > 0 ? hi : lo) = tc;
   }
   const double tc = 0.5 * (lo + hi);
@@ -360,7 +366,11 @@ TEST(HeatPumpCycle, ExtremeInputsStayFiniteAndWithinTheLimits) {
             if (!r.running()) continue;
             ++running;
             const double roundOff = 1e-12 * 200;  // K, on temperatures up to 120 degC
-            EXPECT_NEAR(r.condenser_W, gc * (r.condensing_C - tci), 1e-9 * r.condenser_W + gc * roundOff);
+            // At the condensing bound the condenser balances to the bound's
+            // location in T_e (1e-11 K) times the chiller conductance.
+            const double atBound =
+                r.limit == HeatPumpLimit::Condensing ? 1e-11 * ge * (1 + r.power_W / r.evaporator_W) : 0;
+            EXPECT_NEAR(r.condenser_W, gc * (r.condensing_C - tci), 1e-9 * r.condenser_W + gc * roundOff + atBound);
             EXPECT_NEAR(r.evaporator_W, ge * (tei - r.evaporating_C), 1e-9 * r.evaporator_W + ge * roundOff);
             EXPECT_GE(r.evaporating_C, p.min_evaporating_C - 1e-9);
             // The condensing bound is located through T_e to 1e-11 K; with a
@@ -373,8 +383,13 @@ TEST(HeatPumpCycle, ExtremeInputsStayFiniteAndWithinTheLimits) {
 TEST(HeatPumpCycle, ParameterErrorsNameTheFieldAndTheFix) {
   EXPECT_EQ(compressorParametersError(CompressorParameters{}), "");
   CompressorParameters p;
-  p.second_law_efficiency = 1.2;
-  EXPECT_EQ(compressorParametersError(p), "second_law_efficiency = 1.2: use a value in (0, 1); 0.3-0.5 is typical");
+  p.isentropic_efficiency_peak = 1.2;
+  EXPECT_EQ(compressorParametersError(p),
+            "isentropic_efficiency = 1.2: use a value in (0, 1]; 0.6-0.7 is typical of a scroll");
+  p = {};
+  p.motor_efficiency = 0;
+  EXPECT_EQ(compressorParametersError(p),
+            "motor_efficiency = 0: use a value in (0, 1]; about 0.9 for motor and inverter");
   p = {};
   p.max_condensing_C = 90;
   EXPECT_EQ(compressorParametersError(p), "max_condensing_C = 90: the R1234yf table ends at 80 degC; use 80 or less");

@@ -193,5 +193,39 @@ TEST(R1234yf, LogarithmsMatchTheProperties) {
   }
 }
 
+double isentropicRise(double te, double tc) {
+  return isentropicRisePerLogRatio_J_per_kg(te, tc) *
+         (saturationLogs(tc).lnPressure_Pa - saturationLogs(te).lnPressure_Pa);
+}
+
+// Off the grid (cell centres), against the equation of state evaluated by
+// core/sim/devices/r1234yf_compression.py's own functions: the isentropic
+// rise from saturated vapour at T_e to p_sat(T_c). The last two end wet
+// and superheated respectively; (-22.5, -17.5) is a small lift.
+TEST(R1234yf, IsentropicRiseMatchesTheEquationOfStateBetweenNodes) {
+  struct Check {
+    double te, tc, rise_J_per_kg;
+  };
+  for (const Check& c : {Check{-12.5, 47.5, 31875.2}, Check{-27.5, 32.5, 35872.8}, Check{2.5, 62.5, 28206},
+                         Check{12.5, 27.5, 7843.79}, Check{-37.5, 77.5, 60934.3}, Check{-22.5, -17.5, 3486.2}}) {
+    EXPECT_NEAR(isentropicRise(c.te, c.tc), c.rise_J_per_kg, 2e-4 * c.rise_J_per_kg) << c.te << " " << c.tc;
+  }
+}
+
+TEST(R1234yf, IsentropicRiseVanishesAtZeroLiftAndGrowsWithIt) {
+  for (double te = -40; te <= 75; te += 2.3) {
+    EXPECT_EQ(isentropicRise(te, te), 0.0) << te;
+    double previous = 0;
+    for (double tc = te + 0.1; tc <= 80; tc += 0.7) {
+      const double rise = isentropicRise(te, tc);
+      EXPECT_GT(rise, previous) << te << " " << tc;
+      previous = rise;
+    }
+  }
+  // At fixed T_c a warmer suction needs less work.
+  for (double tc = -20; tc <= 80; tc += 3.1)
+    for (double te = -40; te + 0.1 < tc; te += 0.9) EXPECT_GT(isentropicRise(te, tc), isentropicRise(te + 0.9, tc));
+}
+
 }  // namespace
 }  // namespace tmsarch

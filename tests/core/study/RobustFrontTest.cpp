@@ -139,7 +139,7 @@ TEST(ParameterSampling, EveryClassVariesWithinItsBandAndTheRestStays) {
   EXPECT_GE(heads, 1);
   EXPECT_TRUE(within(q.parameters.vehicle.mass_kg, p.parameters.vehicle.mass_kg, 0.1));
   EXPECT_NE(q.parameters.vehicle.mass_kg, p.parameters.vehicle.mass_kg);
-  EXPECT_NE(q.parameters.heatPump.second_law_efficiency, p.parameters.heatPump.second_law_efficiency);
+  EXPECT_NE(q.parameters.heatPump.isentropic_efficiency, p.parameters.heatPump.isentropic_efficiency);
   EXPECT_EQ(q.parameters.vehicle.drag_coefficient, p.parameters.vehicle.drag_coefficient);
   EXPECT_EQ(q.parameters.control, p.parameters.control);
 }
