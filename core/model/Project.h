@@ -18,7 +18,7 @@ namespace tmsarch {
 // Everything a study needs, as the user states it. Value type: the GUI edits
 // a copy and hands an immutable snapshot to background work.
 struct Project {
-  static constexpr int kSchemaVersion = 2;  // docs/file-formats.md: raised with every incompatible change
+  static constexpr int kSchemaVersion = 3;  // docs/file-formats.md: raised with every incompatible change
 
   std::string name;
   std::string description;

@@ -7,6 +7,7 @@
 
 #include "core/model/ProjectMigration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -228,6 +229,38 @@ void migrate1to2(Step& s, json& root) {
   parameters1to2(s, root);
 }
 
+// Version 2 -> 3: the compressor's single second-law efficiency became an
+// isentropic efficiency over the pressure ratio with R1234yf's isentropic
+// work (docs/method.md#heat-pump). The COP scales with the isentropic
+// efficiency at every lift, so a file's departure from the old default
+// (0.40) carries over as the same ratio on the new peak efficiency; the
+// old default itself maps onto the new defaults.
+void parameters2to3(Step& s, json& root) {
+  auto p = root.find("parameters");
+  if (p == root.end() || !p->is_object()) return;
+  auto hp = p->find("heat_pump");
+  if (hp == p->end() || !hp->is_object()) return;
+  const std::string ptr = "/parameters/heat_pump";
+  constexpr double kOldDefault = 0.40;
+  const HeatPumpParameters d;
+  const auto eta = Step::numberAt(*hp, "second_law_efficiency");
+  if (!eta || hp->contains("isentropic_efficiency") || *eta <= 0) {
+    s.drop(*hp, ptr, "second_law_efficiency",
+           "the compressor work follows from R1234yf's isentropic rise over isentropic_efficiency = " +
+               number(Step::numberAt(*hp, "isentropic_efficiency").value_or(d.isentropic_efficiency)) +
+               " at the best pressure ratio");
+    return;
+  }
+  const double peak = std::min(1.0, d.isentropic_efficiency * *eta / kOldDefault);
+  s.warn(ptr + "/second_law_efficiency",
+         "\"second_law_efficiency\" = " + number(*eta) + " is now \"isentropic_efficiency\" = " + number(peak) +
+             " (the compressor work follows from R1234yf's isentropic rise; the file's efficiency over the former "
+             "default " +
+             number(kOldDefault) + " scales the default peak " + number(d.isentropic_efficiency) + ")");
+  (*hp)["isentropic_efficiency"] = peak;
+  hp->erase("second_law_efficiency");
+}
+
 }  // namespace
 
 ProjectMigration migrateProjectDocument(json& root, const std::string& file) {
@@ -255,6 +288,10 @@ ProjectMigration migrateProjectDocument(json& root, const std::string& file) {
   if (version < 2) {
     Step step(file, 1, out.warnings);
     migrate1to2(step, root);
+  }
+  if (version < 3) {
+    Step step(file, 2, out.warnings);
+    parameters2to3(step, root);
   }
   root["schema_version"] = Project::kSchemaVersion;
   return out;

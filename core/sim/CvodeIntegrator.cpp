@@ -374,6 +374,11 @@ int CvodeIntegrator::colours() const {
   return impl_->sparse ? static_cast<int>(impl_->groups.size()) : 0;
 }
 
+// What detectSparsity counts as round-off: far above the few ulps a warm
+// start leaves, far below any change a 1 K perturbation makes through a
+// real dependency.
+constexpr double kRoundOffShare = 1e-9;
+
 SparsityPattern detectSparsity(const CvodeIntegrator::Rhs& rhs, double t,
                                const std::vector<std::vector<double>>& basePoints, int firstIgnoredRow) {
   if (basePoints.empty()) return {};
@@ -387,7 +392,8 @@ SparsityPattern detectSparsity(const CvodeIntegrator::Rhs& rhs, double t,
       y[c] += 1.0;
       rhs(t, y.data(), f1.data());
       for (int r = 0; r < std::min(n, firstIgnoredRow); ++r)
-        if (f1[r] != f0[r]) depends[c][r] = 1;
+        if (std::abs(f1[r] - f0[r]) > kRoundOffShare * std::max(std::abs(f0[r]), std::abs(f1[r])) + 1e-300)
+          depends[c][r] = 1;
     }
   }
   SparsityPattern pattern(n);

@@ -44,11 +44,13 @@ class CvodeIntegrator {
   Impl* impl_;
 };
 
-// Rows each state influences, found by perturbing one state at a time from
-// each of the given base points: a row whose value changes at all depends on
-// that column (the right-hand side is deterministic, so unchanged means
-// independent at those points). Rows from `firstIgnoredRow` on are left out
-// (integrals that feed back into nothing).
+// Rows each state influences, found by perturbing one state at a time by 1 K
+// from each of the given base points: a row whose value changes by more than
+// round-off (1e-9 of its size) depends on that column. Round-off changes are
+// not dependencies: the heat pump's search starts from its last point, so
+// every row it feeds may move by a few ulps whatever was perturbed. Rows
+// from `firstIgnoredRow` on are left out (integrals that feed back into
+// nothing).
 SparsityPattern detectSparsity(const CvodeIntegrator::Rhs& rhs, double t,
                                const std::vector<std::vector<double>>& basePoints, int firstIgnoredRow);
 

@@ -22,7 +22,7 @@ endforeach()
 add_test(NAME cli_executable_study_of_an_earlier_version
          COMMAND sh -c "set -e; d=$(mktemp -d); \"$0\" study --project \"$1\" --sequences 2 --timeseries none --no-pdf \
 --out \"$d/study\" 2>\"$d/err\"; grep -q 'warning: .*thermal_mass_J_per_K' \"$d/err\"; test -f \"$d/study/results.json\"; \
-\"$0\" validate \"$d/study/project.json\" 2>\"$d/err2\"; test ! -s \"$d/err2\"; grep -q '\"schema_version\": 2' \"$d/study/project.json\"; \
+\"$0\" validate \"$d/study/project.json\" 2>\"$d/err2\"; test ! -s \"$d/err2\"; grep -q '\"schema_version\": 3' \"$d/study/project.json\"; \
 rm -rf \"$d\"; echo studied" $<TARGET_FILE:tmsarch-cli> "${PROJECT_SOURCE_DIR}/tests/data/history/default-project-cb8bbc9.json")
 set_tests_properties(cli_executable_study_of_an_earlier_version PROPERTIES PASS_REGULAR_EXPRESSION "studied" TIMEOUT 900)
 

@@ -241,17 +241,20 @@ TEST(ValidateCommand, AProjectOfAnEarlierVersionIsReadWithWarningsAndUpgraded) {
   for (std::string line; std::getline(lines, line);)
     if (line.rfind("warning: " + old + ":/", 0) == 0) {
       ++warnings;
-      EXPECT_NE(line.find(": schema version 1: "), std::string::npos) << line;
+      // The version whose step mapped the key: 1 -> 2 for the device models,
+      // 2 -> 3 for the compressor's efficiency.
+      const bool compressor = line.find("/parameters/heat_pump/second_law_efficiency") != std::string::npos;
+      EXPECT_NE(line.find(compressor ? ": schema version 2: " : ": schema version 1: "), std::string::npos) << line;
       EXPECT_NE(line.find("(fix: check the value; saving the project (or tmsarch-cli validate --upgrade"),
                 std::string::npos)
           << line;
     }
-  EXPECT_EQ(warnings, 11) << r.err;
+  EXPECT_EQ(warnings, 12) << r.err;
   EXPECT_TRUE(hasLine(
       r.err, "warning: " + old + ":/components/3/params/thermal_mass_J_per_K: ", "is now \"pack_mass_kg\" = 736.8"))
       << r.err;
   EXPECT_TRUE(hasLine(r.err, "warning: " + old + ":/parameters/heat_pump/max_cop: ", "it was dropped")) << r.err;
-  EXPECT_TRUE(hasLine(r.err, "note: " + old + " is in schema version 1 and was read as version 2",
+  EXPECT_TRUE(hasLine(r.err, "note: " + old + " is in schema version 1 and was read as version 3",
                       "tmsarch-cli validate --upgrade"))
       << r.err;
 
@@ -259,7 +262,7 @@ TEST(ValidateCommand, AProjectOfAnEarlierVersionIsReadWithWarningsAndUpgraded) {
   std::filesystem::remove(upgraded);
   r = runCliCapture({"validate", "--upgrade", old, "--out", upgraded.string()});
   EXPECT_EQ(r.exitCode, kExitOk) << r.err;
-  EXPECT_EQ(r.out, upgraded.string() + ": written in schema version 2 from " + old + "\n");
+  EXPECT_EQ(r.out, upgraded.string() + ": written in schema version 3 from " + old + "\n");
   r = runCliCapture({"validate", upgraded.string()});
   EXPECT_EQ(r.exitCode, kExitOk) << r.err;
   EXPECT_EQ(r.err, "");  // no warning: the current version
@@ -281,7 +284,7 @@ TEST(ValidateCommand, ANewerSchemaVersionIsRefusedWithBothVersions) {
   EXPECT_EQ(r.exitCode, kExitBadInput);
   EXPECT_EQ(r.err, "error: " + path +
                        ":/schema_version: schema version 7 is not supported: the file was written by a newer tmsarch "
-                       "(fix: this version of tmsarch reads schema versions 1 to 2; open the file with a newer "
+                       "(fix: this version of tmsarch reads schema versions 1 to 3; open the file with a newer "
                        "tmsarch)\n");
 }
 

@@ -180,7 +180,7 @@ class RecoveryTest : public QObject {
     window.setQuietErrors(true);
     QVERIFY(window.openProject(project));
     QCOMPARE(window.document()->migration().fromVersion, 1);
-    QCOMPARE(window.document()->migration().warnings.size(), std::size_t(11));
+    QCOMPARE(window.document()->migration().warnings.size(), std::size_t(12));
     QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("migrated from schema version 1")),
              qPrintable(window.statusBar()->currentMessage()));
     QVERIFY(!window.document()->isModified());

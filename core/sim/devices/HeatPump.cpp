@@ -81,8 +81,9 @@ ExchangerSide HeatPump::side(const std::vector<Exchanger>& exchangers, const std
 HeatPumpPoint HeatPump::operatingPoint(const double* y) const {
   if (!available_ || demand_ <= 0) return {};
   const HeatPumpPoint point = solveHeatPump(compressor_, demand_, side(condensers_, condenserConductance_, y),
-                                            side(chillers_, chillerConductance_, y), lastEvaporating_C_);
-  if (point.running()) lastEvaporating_C_ = point.evaporating_C;
+                                            side(chillers_, chillerConductance_, y), hint_);
+  if (point.running())
+    hint_ = HeatPumpHint{point.evaporating_C, point.condensing_C, point.limit == HeatPumpLimit::Speed};
   return point;
 }
 

@@ -54,10 +54,10 @@ class HeatPump : public ThermalDevice {
   std::vector<int> inputCells_;  // the exchangers' coolant cells
   // Each exchanger's conductance at the mode's flows: fixed within a mode.
   std::vector<double> condenserConductance_, chillerConductance_;
-  // The evaporating temperature of the last operating point: the next one,
+  // The last operating point where the speed was the request: the next one,
   // a right-hand side later, lies within millikelvin of it, which saves the
-  // root search most of its property evaluations (solveHeatPump's hint).
-  mutable double lastEvaporating_C_ = std::numeric_limits<double>::quiet_NaN();
+  // search most of its property evaluations (solveHeatPump's hint).
+  mutable HeatPumpHint hint_;
 };
 
 }  // namespace tmsarch

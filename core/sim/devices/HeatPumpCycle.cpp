@@ -61,6 +61,9 @@ constexpr double kTolerance_K = 1e-11;
 // The lift guard never goes below this, so the COP stays finite even when a
 // parameter file sets min_lift_K = 0.
 constexpr double kSmallestLift_K = 0.1;
+// The warm start trusts the stable branch only where the condenser residual
+// falls with T_c by at least this share of the condenser conductance.
+constexpr double kStableMargin = 0.05;
 
 // Root of a function that falls through zero on [lo, hi] (f(lo) > 0 > f(hi)):
 // Anderson-Bjorck regula falsi, which converges superlinearly without
@@ -212,6 +215,59 @@ class Cycle {
     return evaporatorHeat(te) * workRatio(r1234yf::saturationLogs(te), te, tc);
   }
 
+  // The two balances at once, sharing their property look-ups: the chiller
+  // heat minus what the compressor at speed share `share` moves, and the
+  // condenser residual (excess()); both zero at a speed-limited point. The
+  // same formulas as compression() and workRatio(), so the root is the one
+  // the bracketed searches find.
+  struct Residuals {
+    double capacity, condenser;
+  };
+  Residuals residuals(double te, double tc, double share) const {
+    const r1234yf::SaturationLogs e = r1234yf::saturationLogs(te);
+    const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
+    const double effect = e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg;
+    const double tcWork = te + lift_;
+    const double w = (tc >= tcWork ? work(p_, lnBest_, e, c, te, tc)
+                                   : work(p_, lnBest_, e, r1234yf::saturationLogs(tcWork), te, tcWork))
+                         .workPerKg /
+                     effect;
+    const double ratio = std::exp(c.lnPressure_Pa - e.lnPressure_Pa);
+    const double etaV =
+        std::clamp(p_.volumetric_efficiency_nominal - p_.volumetric_efficiency_slope * (ratio - 1), 0.3, 1.0);
+    const double massFlow = etaV * std::exp(e.lnVapourDensity_kg_per_m3) * sweptAtFullSpeed_m3_per_s_;
+    const double qe = evaporatorHeat(te);
+    return {qe - share * massFlow * effect, qe * (1 + w) - gc_ * (tc - tci_)};
+  }
+
+  // The speed-limited point near (te0, tc0) by Newton's method on both
+  // balances with the Jacobian taken once at the start (the chord method:
+  // from millikelvin away each step gains about three digits). Empty when it
+  // does not converge, or when the condenser residual does not fall clearly
+  // with T_c there (near the fold the stable branch is in doubt; the
+  // bracketed searches then decide).
+  std::optional<std::pair<double, double>> speedPointNear(double te0, double tc0, double share) const {
+    constexpr double kStep_K = 1e-6;
+    constexpr int kMaxSteps = 12;
+    Residuals f = residuals(te0, tc0, share);
+    const Residuals byTe = residuals(te0 + kStep_K, tc0, share), byTc = residuals(te0, tc0 + kStep_K, share);
+    const double a = (byTe.capacity - f.capacity) / kStep_K, b = (byTc.capacity - f.capacity) / kStep_K;
+    const double c = (byTe.condenser - f.condenser) / kStep_K, d = (byTc.condenser - f.condenser) / kStep_K;
+    const double det = a * d - b * c;
+    if (!(d < -kStableMargin * gc_) || !std::isfinite(det) || det == 0) return std::nullopt;
+    double te = te0, tc = tc0;
+    for (int step = 0; step < kMaxSteps; ++step) {
+      const double dte = -(d * f.capacity - b * f.condenser) / det;
+      const double dtc = -(a * f.condenser - c * f.capacity) / det;
+      te += dte;
+      tc += dtc;
+      if (!std::isfinite(te) || !std::isfinite(tc)) return std::nullopt;
+      if (std::abs(dte) <= kTolerance_K && std::abs(dtc) <= kTolerance_K) return std::pair{te, tc};
+      f = residuals(te, tc, share);
+    }
+    return std::nullopt;
+  }
+
   // Refrigerant mass flow per unit speed share and the refrigeration effect.
   struct Compression {
     double massFlowPerShare, refrigerationEffect;
@@ -260,6 +316,20 @@ class Cycle {
   double lift_, lnBest_, gc_, tci_, ge_, tei_, maxCondensing_, sweptAtFullSpeed_m3_per_s_;
 };
 
+HeatPumpPoint pointAt(const Cycle& cycle, HeatPumpLimit limit, double te, double tc, double share) {
+  HeatPumpPoint point;
+  point.limit = limit;
+  point.evaporating_C = te;
+  point.condensing_C = tc;
+  const Cycle::Compression c = cycle.compression(te, tc);
+  point.evaporator_W = cycle.evaporatorHeat(te);
+  point.power_W = cycle.power(te, tc);
+  point.condenser_W = point.evaporator_W + point.power_W;
+  point.massFlow_kg_per_s = point.evaporator_W / c.refrigerationEffect;
+  point.speedShare = limit == HeatPumpLimit::Speed ? share : point.massFlow_kg_per_s / c.massFlowPerShare;
+  return point;
+}
+
 HeatPumpPoint stopped(HeatPumpLimit limit) {
   HeatPumpPoint point;
   point.limit = limit;
@@ -269,7 +339,7 @@ HeatPumpPoint stopped(HeatPumpLimit limit) {
 }  // namespace
 
 HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const ExchangerSide& condenser,
-                            const ExchangerSide& evaporator, double evaporatingHint) {
+                            const ExchangerSide& evaporator, const HeatPumpHint& hint) {
   if (!(demand > 0) || !(condenser.conductance_W_per_K > 0) || !(evaporator.conductance_W_per_K > 0))
     return stopped(HeatPumpLimit::Off);
   const double share = std::min(demand, 1.0);
@@ -284,6 +354,18 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
   // the high-pressure limit.
   if (!(tei > minEvaporating)) return stopped(HeatPumpLimit::Evaporating);
   if (!(condenser.inlet_C < maxCondensing)) return stopped(HeatPumpLimit::Condensing);
+
+  // From a nearby speed-limited point, the point of the requested speed by
+  // Newton's method; it is that point exactly when it lies inside the
+  // cut-outs and the rating (a balance below the high-pressure cut-out means
+  // T_e lies above the condensing bound, see the file comment). Otherwise
+  // the bracketed searches below decide.
+  if (hint.speedLimited && std::isfinite(hint.evaporating_C) && std::isfinite(hint.condensing_C))
+    if (const auto near = cycle.speedPointNear(hint.evaporating_C, hint.condensing_C, share)) {
+      const auto [te, tc] = *near;
+      if (te > minEvaporating && te < tei && tc < maxCondensing && cycle.power(te, tc) <= p.max_power_W)
+        return pointAt(cycle, HeatPumpLimit::Speed, te, tc, share);
+    }
 
   // Lower bounds on T_e from the cut-outs (see the file comment). The
   // condensing bound also keeps the search below clear of the T_e where the
@@ -304,7 +386,7 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
     return cycle.evaporatorHeat(te) - share * c.massFlowPerShare * c.refrigerationEffect;
   };
   double te = lowest;
-  if (const std::optional<double> root = fallingRootNear(capacityExcess, lowest, tei, evaporatingHint)) {
+  if (const std::optional<double> root = fallingRootNear(capacityExcess, lowest, tei, hint.evaporating_C)) {
     te = *root;
     limit = HeatPumpLimit::Speed;
   }
@@ -319,17 +401,7 @@ HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const 
     limit = HeatPumpLimit::Power;
   }
 
-  HeatPumpPoint point;
-  point.limit = limit;
-  point.evaporating_C = te;
-  point.condensing_C = cycle.condensing(te);
-  const Cycle::Compression c = cycle.compression(te, point.condensing_C);
-  point.evaporator_W = cycle.evaporatorHeat(te);
-  point.power_W = cycle.power(te, point.condensing_C);
-  point.condenser_W = point.evaporator_W + point.power_W;
-  point.massFlow_kg_per_s = point.evaporator_W / c.refrigerationEffect;
-  point.speedShare = limit == HeatPumpLimit::Speed ? share : point.massFlow_kg_per_s / c.massFlowPerShare;
-  return point;
+  return pointAt(cycle, limit, te, cycle.condensing(te), share);
 }
 
 double isentropicEfficiency(const CompressorParameters& p, double pressureRatio) {

@@ -61,16 +61,23 @@ struct HeatPumpPoint {
   double coolingCop() const { return power_W > 0 ? evaporator_W / power_W : 0.0; }
 };
 
+// Where a search for the next operating point may start: the evaporating
+// and condensing temperatures of a nearby earlier point (NaN for none).
+struct HeatPumpHint {
+  double evaporating_C = std::numeric_limits<double>::quiet_NaN();
+  double condensing_C = std::numeric_limits<double>::quiet_NaN();
+  bool speedLimited = false;  // that point ran at the requested speed
+};
+
 // The operating point at the speed share `demand` (0..1, values above 1 count
 // as 1), reduced to the largest speed within the limits. Off (all zero) when
 // demand <= 0 or either side has no coolant flow. The result is converged to
-// round-off, so finite differences of it are meaningful. `evaporatingHint`
-// (the evaporating temperature of a nearby earlier point; NaN for none) only
-// starts the root search close to the root: the point found is the same to
-// round-off with or without it, in fewer property evaluations.
+// round-off, so finite differences of it are meaningful. The hint only
+// starts the search close to the point: the point found is the same to
+// round-off with or without it, in far fewer property evaluations (a
+// right-hand side later, the point has moved by millikelvin).
 HeatPumpPoint solveHeatPump(const CompressorParameters& p, double demand, const ExchangerSide& condenser,
-                            const ExchangerSide& evaporator,
-                            double evaporatingHint = std::numeric_limits<double>::quiet_NaN());
+                            const ExchangerSide& evaporator, const HeatPumpHint& hint = {});
 
 // The isentropic efficiency at the pressure ratio p_c / p_e.
 double isentropicEfficiency(const CompressorParameters& p, double pressureRatio);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/model/ArchitectureFile.h"
+#include "core/model/AtomicFile.h"
 #include "core/model/ProjectFile.h"
 
 namespace tmsarch {
@@ -24,9 +25,10 @@ const Diagnostic* warningAt(const ProjectMigration& m, const std::string& where)
   return nullptr;
 }
 
-// cb8bbc9's default project: the 11 keys today's reader calls unknown are
-// each mapped or dropped with a warning at its pointer, and the result is a
-// valid project of the current version.
+// cb8bbc9's default project: the 11 keys version 2 replaced and the
+// second-law efficiency version 3 replaced are each mapped or dropped with a
+// warning at its pointer, and the result is a valid project of the current
+// version.
 TEST(ProjectMigration, DefaultProjectOfCb8bbc9MapsEveryReplacedKey) {
   const std::string path = historyPath("default-project-cb8bbc9.json");
   ProjectMigration m;
@@ -39,12 +41,13 @@ TEST(ProjectMigration, DefaultProjectOfCb8bbc9MapsEveryReplacedKey) {
       "/components/6/params/ua_120kmh_W_per_K",      "/parameters/heat_pump/condenser_approach_K",
       "/parameters/heat_pump/evaporator_approach_K", "/parameters/heat_pump/max_cop",
       "/parameters/control/charge_kp_per_K",         "/parameters/control/charge_ti_s",
-      "/parameters/control/charge_supply_C"};
+      "/parameters/control/charge_supply_C",         "/parameters/heat_pump/second_law_efficiency"};
   std::set<std::string> found;
   for (const Diagnostic& d : m.warnings) {
     found.insert(d.where);
     EXPECT_EQ(d.file, path);
-    EXPECT_EQ(d.message.rfind("schema version 1: ", 0), 0u) << d.message;
+    const bool second = d.where == "/parameters/heat_pump/second_law_efficiency";
+    EXPECT_EQ(d.message.rfind(second ? "schema version 2: " : "schema version 1: ", 0), 0u) << d.message;
     EXPECT_NE(d.fix.find("tmsarch-cli validate --upgrade"), std::string::npos) << d.fix;
   }
   EXPECT_EQ(found, expected);
@@ -77,7 +80,7 @@ TEST(ProjectMigration, DefaultProjectOfCb8bbc9MapsEveryReplacedKey) {
 TEST(ProjectMigration, MigratedSaveReadsWithoutWarnings) {
   const Project old = loadProject(historyPath("default-project-cb8bbc9.json"));
   const std::string text = serializeProject(old);
-  EXPECT_NE(text.find("\"schema_version\": 2"), std::string::npos);
+  EXPECT_NE(text.find("\"schema_version\": 3"), std::string::npos);
   ProjectMigration m;
   const Project again = parseProject(text, "new.json", &m);
   EXPECT_FALSE(m.migrated());
@@ -91,13 +94,15 @@ TEST(ProjectMigration, EveryHistoricDefaultProjectOpens) {
   const struct {
     const char* file;
     std::size_t warnings;
-  } kFiles[] = {{"default-project-35c4b49.json", 11}, {"default-project-d01f047.json", 11},
-                {"default-project-cb8bbc9.json", 11}, {"default-project-1124705.json", 0},
-                {"default-project-101a559.json", 0},  {"project-a92da56-two-battery-packs.json", 0}};
+    int version;
+  } kFiles[] = {{"default-project-35c4b49.json", 12, 1}, {"default-project-d01f047.json", 12, 1},
+                {"default-project-cb8bbc9.json", 12, 1}, {"default-project-1124705.json", 1, 1},
+                {"default-project-101a559.json", 1, 1},  {"project-a92da56-two-battery-packs.json", 1, 1},
+                {"default-project-15210d0.json", 1, 2}};
   for (const auto& f : kFiles) {
     ProjectMigration m;
     const Project p = loadProject(historyPath(f.file), &m);
-    EXPECT_EQ(m.fromVersion, 1) << f.file;
+    EXPECT_EQ(m.fromVersion, f.version) << f.file;
     EXPECT_EQ(m.warnings.size(), f.warnings) << f.file;
     EXPECT_FALSE(p.components.empty());
     // The lenient loader (the GUI's) migrates the same way.
@@ -105,6 +110,29 @@ TEST(ProjectMigration, EveryHistoricDefaultProjectOpens) {
     EXPECT_EQ(loaded.migration.warnings.size(), f.warnings) << f.file;
     EXPECT_TRUE(loaded.problems.empty()) << f.file;
   }
+}
+
+// Version 2 -> 3: the last default project of version 2 maps its second-law
+// efficiency 0.40 (the former default) onto the new default compressor and
+// is otherwise the default project of today; a file's own efficiency scales
+// the peak isentropic efficiency by its ratio to 0.40.
+TEST(ProjectMigration, SecondLawEfficiencyBecomesTheIsentropicPeak) {
+  ProjectMigration m;
+  const Project p = loadProject(historyPath("default-project-15210d0.json"), &m);
+  EXPECT_EQ(m.fromVersion, 2);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0].where, "/parameters/heat_pump/second_law_efficiency");
+  EXPECT_NE(m.warnings[0].message.find("\"isentropic_efficiency\" = 0.665"), std::string::npos)
+      << m.warnings[0].message;
+  EXPECT_EQ(p.parameters.heatPump, defaultProject().parameters.heatPump);
+
+  auto doc = nlohmann::json::parse(readFile(historyPath("default-project-15210d0.json")));
+  doc["parameters"]["heat_pump"]["second_law_efficiency"] = 0.3;
+  ProjectMigration scaled;
+  const Project q = projectFromJson(doc, "scaled.json", &scaled);
+  EXPECT_NEAR(q.parameters.heatPump.isentropic_efficiency, 0.665 * 0.3 / 0.4, 1e-12);
+  doc["parameters"]["heat_pump"]["second_law_efficiency"] = 0.9;
+  EXPECT_DOUBLE_EQ(projectFromJson(doc, "capped.json").parameters.heatPump.isentropic_efficiency, 1.0);
 }
 
 TEST(ProjectMigration, HistoricArchitectureFileOpensWithItsProject) {
@@ -117,7 +145,7 @@ TEST(ProjectMigration, HistoricArchitectureFileOpensWithItsProject) {
 // A newer version is refused with the version found and the ones read.
 TEST(ProjectMigration, NewerVersionIsRefusedWithFoundAndSupported) {
   auto doc = nlohmann::json::parse(defaultProjectText());
-  doc["schema_version"] = 3;
+  doc["schema_version"] = 4;
   try {
     projectFromJson(doc, "new.json");
     FAIL() << "a newer version was read";
@@ -126,8 +154,8 @@ TEST(ProjectMigration, NewerVersionIsRefusedWithFoundAndSupported) {
     const Diagnostic& d = e.diagnostics()[0];
     EXPECT_EQ(d.file, "new.json");
     EXPECT_EQ(d.where, "/schema_version");
-    EXPECT_EQ(d.message, "schema version 3 is not supported: the file was written by a newer tmsarch");
-    EXPECT_EQ(d.fix, "this version of tmsarch reads schema versions 1 to 2; open the file with a newer tmsarch");
+    EXPECT_EQ(d.message, "schema version 4 is not supported: the file was written by a newer tmsarch");
+    EXPECT_EQ(d.fix, "this version of tmsarch reads schema versions 1 to 3; open the file with a newer tmsarch");
   }
   doc["schema_version"] = 0;
   try {

@@ -372,11 +372,11 @@ TEST(ProjectValidation, MissingFormat) {
 }
 
 TEST(ProjectValidation, NewerSchemaVersion) {
-  auto ds = problemsAfter([](ojson& d) { d["schema_version"] = 3; });
+  auto ds = problemsAfter([](ojson& d) { d["schema_version"] = 4; });
   ASSERT_EQ(ds.size(), 1u) << testing::describe(ds);
-  EXPECT_TRUE(hasProblem(ds, "/schema_version", "schema version 3 is not supported"));
+  EXPECT_TRUE(hasProblem(ds, "/schema_version", "schema version 4 is not supported"));
   EXPECT_NE(ds[0].message.find("written by a newer tmsarch"), std::string::npos);
-  EXPECT_NE(ds[0].fix.find("reads schema versions 1 to 2"), std::string::npos);
+  EXPECT_NE(ds[0].fix.find("reads schema versions 1 to 3"), std::string::npos);
 }
 
 TEST(ProjectValidation, NotAnObject) {

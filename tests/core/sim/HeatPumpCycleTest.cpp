@@ -308,29 +308,42 @@ TEST(HeatPumpCycle, SameInputsGiveTheSameBitsWhateverCameBefore) {
   EXPECT_EQ(first.power_W, again.power_W);
 }
 
-// The hint only starts the search: from a hint near the root, far from it,
-// outside the bracket or NaN, the point is the one found without a hint to
-// round-off (1e-10 K), over operating points on the speed, the power and the
-// cut-out limits.
-TEST(HeatPumpCycle, AnEvaporatingHintChangesNothingButTheSearch) {
+// The hint only starts the search: from a hint at the point, near it, far
+// from it, outside the bracket, marked as not speed-limited or NaN, the
+// point is the one found without a hint to round-off (1e-10 K), over
+// operating points on the speed, the power and the cut-out limits, and with
+// condensers from far weaker to far stronger than the chiller side (the
+// fold).
+TEST(HeatPumpCycle, AHintChangesNothingButTheSearch) {
   const CompressorParameters p;
   int compared = 0;
   for (double demand : {0.05, 0.4, 1.0})
     for (auto [tci, tei] : std::vector<std::pair<double, double>>{{20, 0}, {40, -10}, {60, 40}, {30, 25}, {10, -19}})
-      for (double g : {150.0, 800.0, 3000.0}) {
+      for (double g : {60.0, 150.0, 800.0, 3000.0}) {
         const ExchangerSide condenser{g, tci}, evaporator{800, tei};
         const HeatPumpPoint cold = solveHeatPump(p, demand, condenser, evaporator);
-        for (double hint : {cold.evaporating_C, cold.evaporating_C + 2e-4, cold.evaporating_C - 0.3, tei - 30.0,
-                            tei + 5.0, std::nan("")}) {
+        const double te = cold.evaporating_C, tc = cold.condensing_C;
+        const bool speed = cold.limit == HeatPumpLimit::Speed;
+        for (const HeatPumpHint& hint : std::vector<HeatPumpHint>{{te, tc, speed},
+                                                                  {te + 2e-4, tc - 3e-4, true},
+                                                                  {te - 0.3, tc + 0.5, true},
+                                                                  {te + 0.01, tc, false},
+                                                                  {tei - 30.0, tci + 40.0, true},
+                                                                  {tei + 5.0, tci - 5.0, true},
+                                                                  {std::nan(""), tc, true},
+                                                                  {}}) {
           const HeatPumpPoint warm = solveHeatPump(p, demand, condenser, evaporator, hint);
-          EXPECT_EQ(warm.limit, cold.limit) << demand << " " << tci << " " << tei << " " << g << " " << hint;
+          SCOPED_TRACE(testing::Message() << demand << " " << tci << " " << tei << " " << g << " hint "
+                                          << hint.evaporating_C << " " << hint.condensing_C);
+          EXPECT_EQ(warm.limit, cold.limit);
           EXPECT_NEAR(warm.evaporating_C, cold.evaporating_C, 1e-10);
           EXPECT_NEAR(warm.condensing_C, cold.condensing_C, 1e-10);
           EXPECT_NEAR(warm.power_W, cold.power_W, 1e-7 * std::max(1.0, cold.power_W));
+          EXPECT_NEAR(warm.speedShare, cold.speedShare, 1e-12);
           ++compared;
         }
       }
-  EXPECT_EQ(compared, 3 * 5 * 3 * 6);
+  EXPECT_EQ(compared, 3 * 5 * 4 * 8);
 }
 
 TEST(HeatPumpCycle, SmoothEnoughForFiniteDifferenceJacobians) {
