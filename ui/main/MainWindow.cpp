@@ -49,6 +49,7 @@
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/scenarios/ScenarioEditor.h"
 #include "ui/scenarios/ScenarioTable.h"
+#include "ui/study/ObjectiveEditor.h"
 #include "ui/study/StudyProgressPanel.h"
 #include "ui/study/StudyResults.h"
 #include "ui/study/StudyRunner.h"
@@ -163,7 +164,13 @@ MainWindow::MainWindow(QWidget* parent)
   tabs_->addTab(modes_, tr("&Modes"));
   tabs_->addTab(components_, tr("Com&ponents"));
   tabs_->addTab(scenarios_, tr("&Scenarios"));
-  tabs_->addTab(studyPage, tr("S&tudy"));
+  // In a scroll area: the settings, the objective's terms and the progress
+  // need more than a 700-pixel screen's height, and the window must fit one.
+  auto* studyArea = new QScrollArea;
+  studyArea->setWidget(studyPage);
+  studyArea->setWidgetResizable(true);
+  studyArea->setFrameShape(QFrame::NoFrame);
+  tabs_->addTab(studyArea, tr("S&tudy"));
   tabs_->addTab(resultsPage, tr("&Results"));
   tabs_->setTabToolTip(ModesTab, tr("Operating modes and their constraint graphs (Ctrl+1)"));
   tabs_->setTabToolTip(ComponentsTab, tr("Component library (Ctrl+2)"));
@@ -353,8 +360,11 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   guide_ = help->addAction(tr("&Guide"), QKeySequence(Qt::Key_F1), this, [this] {
-    // F1 in a Results panel opens the guide at that panel.
+    // F1 in a Results panel opens the guide at that panel, in the objective
+    // editor at the objective.
     QString section;
+    if (tabs_->currentIndex() == StudyTab && settings_->objectiveEditor()->isAncestorOf(QApplication::focusWidget()))
+      section = QStringLiteral("objective");
     if (tabs_->currentIndex() == ResultsTab) {
       section = QStringLiteral("results");
       for (QWidget* w = QApplication::focusWidget(); w; w = w->parentWidget())

@@ -7,6 +7,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include "core/model/ProjectSchema.h"
 #include "ui/document/ProjectDocument.h"
@@ -45,8 +46,6 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
   uncertaintySeed_->setToolTip(tr("Seed of the parameter samples; same seed, same samples"));
   for (QSpinBox* s : {sequences_, seed_, threads_, uncertaintySamples_, uncertaintySeed_})
     s->setKeyboardTracking(false);
-  // Two groups side by side, so that the page still fits a 700-pixel screen
-  // with the progress panel below.
   auto* search = new QGroupBox(tr("Architectures"));
   auto* form = new QFormLayout(search);
   form->addRow(tr("&Sequences"), sequences_);
@@ -59,12 +58,16 @@ StudySettingsForm::StudySettingsForm(ProjectDocument* document, QWidget* parent)
   auto* robustForm = new QFormLayout(robust);
   robustForm->addRow(tr("&Robust-front samples"), uncertaintySamples_);
   robustForm->addRow(tr("Sample see&d"), uncertaintySeed_);
-  auto* columns = new QHBoxLayout(this);
-  columns->setContentsMargins(0, 0, 0, 0);
+  // The search and the robust front side by side; the objective's terms
+  // under them, across the page, so that each column of its table has room.
+  auto* rows = new QVBoxLayout(this);
+  rows->setContentsMargins(0, 0, 0, 0);
+  auto* columns = new QHBoxLayout;
   columns->addWidget(search, 1);
   columns->addWidget(robust, 1);
+  rows->addLayout(columns);
   objective_ = new ObjectiveEditor(document_);
-  columns->addWidget(objective_, 1);
+  rows->addWidget(objective_, 1);
   // The spreads in percent: a spread s draws the parameter from [1 - s, 1 + s]
   // of its value; below 100 % so that every drawn value stays positive.
   const QString spreadLabels[] = {tr("Spread of &UAs"), tr("Spread of &masses"), tr("Spread of heat &capacities"),

@@ -1,6 +1,7 @@
 #include "ui/widgets/UserWords.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QStringList>
 #include <cmath>
@@ -118,6 +119,22 @@ QString numberInWords(double value) {
   if (point - sign > 4)
     for (qsizetype i = point - 3; i > sign; i -= 3) text.insert(i, QLatin1Char(' '));
   return text;
+}
+
+std::optional<double> numberFromWords(const QString& text) {
+  QString digits = text.trimmed();
+  // The spaces numberInWords puts between thousands, and the narrow and
+  // non-breaking ones a pasted number may carry.
+  digits.remove(QLatin1Char(' '));
+  digits.remove(QChar(0x00a0));
+  digits.remove(QChar(0x202f));
+  // "1,5" is no number here rather than fifteen or one and a half.
+  QLocale c = QLocale::c();
+  c.setNumberOptions(QLocale::RejectGroupSeparator);
+  bool ok = false;
+  const double value = c.toDouble(digits, &ok);
+  if (!ok || !std::isfinite(value)) return std::nullopt;
+  return value;
 }
 
 ProblemTarget problemTarget(const Diagnostic& d) {

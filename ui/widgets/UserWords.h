@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <optional>
 #include <string>
 
 #include "core/model/Diagnostic.h"
@@ -34,6 +35,10 @@ QString problemInUserWords(const Project& project, const Diagnostic& d);
 
 // A number as an engineer writes it: 10 000 000, 0.000001, 2.5 (never 1e+07).
 QString numberInWords(double value);
+// The number typed in a field, read as numberInWords writes it (thousands
+// apart by spaces, a decimal point; 1e7 is taken too); nullopt for text that
+// is no number and for "nan" and "inf", which no quantity of a project is.
+std::optional<double> numberFromWords(const QString& text);
 
 // "<place>: <problem>", the line of the problem panel.
 QString problemLine(const Project& project, const Diagnostic& d);
