@@ -2,10 +2,12 @@
 // its axes to the data on every change, keeps the legend off the data,
 // zooms and fits back, names a hovered point with both values and says that
 // lower is better, draws the robust front; results go out of date after an edit and are closed by
-// New; quitting with an invalid project does not crash.
+// New; quitting with an invalid project does not crash; the parallel coordinates mark the front
+// over the metrics chosen in the Pareto chart.
 #include <qcustomplot.h>
 #include <QApplication>
 #include <QComboBox>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -13,14 +15,21 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 #include <QWheelEvent>
+#include <functional>
+#include <memory>
 
 #include "core/model/ProjectFile.h"
+#include "core/study/Pareto.h"
 #include "tests/ui/UiTestSupport.h"
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/ResultsWorkspace.h"
+#include "ui/results/ChosenFront.h"
 #include "ui/results/DiscoveryPanel.h"
+#include "ui/results/ExplorePanel.h"
+#include "ui/results/ParallelCoordinatesView.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/ResultsBanner.h"
 #include "ui/scenarios/ScenarioEditor.h"
@@ -64,6 +73,53 @@ StudyResult handMadeStudy(const Project& p) {
       paretoFrontOver(p, study.architectures, StudyMetric::ComplexityFactor, StudyMetric::Objective);
   for (std::size_t i = 0; i < front.size(); ++i) study.architectures[i].pareto = front[i];
   return study;
+}
+
+// The hand-made study with arch-004 (factor 35) at 1.62 and arch-009
+// (factor 40) at 1.55: the front over (complexity, objective) is arch-001
+// (32, 1.70), arch-004 and arch-009, every other objective being 1.71 or more.
+StudyResult steppedStudy(const Project& p) {
+  StudyResult study = handMadeStudy(p);
+  study.architectures[3].objective = 1.62;
+  study.architectures[8].objective = 1.55;
+  std::vector<bool> front =
+      paretoFrontOver(p, study.architectures, StudyMetric::ComplexityFactor, StudyMetric::Objective);
+  for (std::size_t i = 0; i < front.size(); ++i) study.architectures[i].pareto = front[i];
+  return study;
+}
+
+// Runs `act` once `widget` is shown, polling: a menu or a modal dialog runs
+// an event loop of its own until it closes.
+void whenShown(const std::function<QWidget*()>& widget, const std::function<void(QWidget*)>& act) {
+  auto* poll = new QTimer;
+  auto tries = std::make_shared<int>(0);
+  poll->setInterval(20);
+  QObject::connect(poll, &QTimer::timeout, [poll, tries, widget, act] {
+    QWidget* shown = widget();
+    if ((shown && shown->isVisible()) || ++*tries > 1500) {
+      poll->stop();
+      poll->deleteLater();
+      if (shown && shown->isVisible()) act(shown);
+    }
+  });
+  poll->start();
+}
+
+// Checks or clears one metric of the front over several metrics in the
+// Pareto chart's menu, with the mouse.
+void toggleFrontAxis(ParetoChart* chart, StudyMetric metric) {
+  QMenu* menu = chart->frontAxesButton()->menu();
+  QAction* action = nullptr;
+  for (QAction* a : menu->actions())
+    if (a->data().toInt() == static_cast<int>(metric)) action = a;
+  QVERIFY(action);
+  whenShown([menu] { return menu; },
+            [action](QWidget* shown) {
+              auto* m = static_cast<QMenu*>(shown);
+              QTest::mouseClick(m, Qt::LeftButton, Qt::NoModifier, m->actionGeometry(action).center());
+            });
+  QTest::mouseClick(chart->frontAxesButton(), Qt::LeftButton);
+  QTRY_VERIFY(!menu->isVisible());
 }
 
 // A window at 1280 x 800 on the Results tab, shown and exposed; message
@@ -358,6 +414,56 @@ class ResultsTest : public QObject {
     QCOMPARE(asked, 1);
     QVERIFY(!w->isVisible());
     delete w;  // crashed here: the title update read the destroyed document
+  }
+  // The parallel coordinates dash the members of the front over the metrics
+  // chosen in the Pareto chart's menu: exactly core's non-dominated sort
+  // (paretoRanksN) over those metrics, each in its sense.
+  void parallelCoordinatesMarkTheFrontOverTheMetricsChosenInTheParetoChart() {
+    MainWindow w;
+    QVERIFY(showOnResultsTab(w));
+    const Project& p = w.document()->project();
+    const StudyResult study = handMadeStudy(p);
+    showResults(w, study);
+    ParetoChart* chart = w.paretoChart();
+    ParallelCoordinatesView* view = w.explore()->view();
+    auto rowsOf = [](const std::vector<bool>& flags) {
+      std::vector<int> rows;
+      for (std::size_t r = 0; r < flags.size(); ++r)
+        if (flags[r]) rows.push_back(static_cast<int>(r));
+      return rows;
+    };
+    // The default metrics: arch-001 is simplest and uses least energy, so it alone.
+    const std::vector<int> byDefault = rowsOf(paretoFrontOverN(p, study.architectures, defaultFrontAxes()));
+    QCOMPARE(byDefault, std::vector<int>{0});
+    QCOMPARE(view->ndFrontRows(), byDefault);
+    QCOMPARE(chart->ndFrontRows(), byDefault);
+
+    // Complexity and the seasonal COP (better higher) instead, with the mouse in the chart's menu.
+    toggleFrontAxis(chart, StudyMetric::WeightedEnergy);
+    toggleFrontAxis(chart, StudyMetric::WeightedHeatTime);
+    toggleFrontAxis(chart, StudyMetric::WeightedBatteryDeficit);
+    toggleFrontAxis(chart, StudyMetric::SeasonalCop);
+    QCOMPARE(chart->frontAxes(), (std::vector<StudyMetric>{StudyMetric::ComplexityFactor, StudyMetric::SeasonalCop}));
+    QCOMPARE(w.chosenFront()->axes(), chart->frontAxes());
+    QCOMPARE(chart->frontAxesButton()->text(), QString("Front over 2 metric(s)"));
+    std::vector<ObjectiveVector> points;
+    for (const ArchitectureResult& r : study.architectures)
+      points.push_back(std::vector<double>{*metricValue(p, r, StudyMetric::ComplexityFactor),
+                                           -*metricValue(p, r, StudyMetric::SeasonalCop)});
+    std::vector<int> expected;
+    const std::vector<int> ranks = paretoRanksN(points);
+    for (std::size_t r = 0; r < ranks.size(); ++r)
+      if (ranks[r] == 0) expected.push_back(static_cast<int>(r));
+    // The complexity rises with k and the COP, 2.00 + 0.05 x (11k mod 20), reaches a new best at k = 0, 1,
+    // 3, 5, 7 and 9 (2.00, 2.55, 2.65, 2.75, 2.85, 2.95): those are the front.
+    QCOMPARE(expected, (std::vector<int>{0, 1, 3, 5, 7, 9}));
+    QCOMPARE(view->ndFrontRows(), expected);
+    QCOMPARE(chart->ndFrontRows(), expected);
+
+    // A new study keeps the chosen metrics, and both mark its front.
+    showResults(w, steppedStudy(p));
+    QCOMPARE(view->ndFrontRows(), expected);
+    QCOMPARE(w.chosenFront()->axes(), chart->frontAxes());
   }
 };
 

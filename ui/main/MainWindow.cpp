@@ -39,6 +39,7 @@
 #include "ui/results/ArchitectureTableModel.h"
 #include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/ChosenFront.h"
 #include "ui/results/ComparisonPanel.h"
 #include "ui/results/DiscoveryPanel.h"
 #include "ui/results/ExplanationPanel.h"
@@ -73,10 +74,11 @@ MainWindow::MainWindow(QWidget* parent)
       progress_(new StudyProgressPanel),
       table_(new ArchitectureTablePanel(results_, selection_)),
       view_(new ArchitectureViewPanel(results_, selection_)),
-      pareto_(new ParetoChart(results_, selection_)),
+      chosenFront_(new ChosenFront(results_, this)),
+      pareto_(new ParetoChart(results_, selection_, chosenFront_)),
       comparison_(new ComparisonPanel(results_, selection_)),
       brushes_(new MetricBrushes(results_, this)),
-      explore_(new ExplorePanel(results_, brushes_, selection_)),
+      explore_(new ExplorePanel(results_, brushes_, selection_, chosenFront_)),
       explanation_(new ExplanationPanel(results_, brushes_)),
       workspace_(new ResultsWorkspace),
       series_(new TimeSeriesPanel(results_, selection_)),

@@ -19,6 +19,7 @@ namespace tmsarch::ui {
 class ArchitectureSelection;
 class ArchitectureTablePanel;
 class ArchitectureViewPanel;
+class ChosenFront;
 class ComparisonPanel;
 class ComponentLibraryEditor;
 class DiscoveryPanel;
@@ -100,6 +101,9 @@ class MainWindow : public QMainWindow {
   ArchitectureTablePanel* architectureTable() const { return table_; }
   ArchitectureViewPanel* architectureView() const { return view_; }
   ParetoChart* paretoChart() const { return pareto_; }
+  // The front over several metrics chosen in the Pareto chart, which the
+  // parallel coordinates mark too.
+  ChosenFront* chosenFront() const { return chosenFront_; }
   ComparisonPanel* comparison() const { return comparison_; }
   // The parallel-coordinates view of every metric and its brushes, which
   // filter the table, the Pareto chart, the comparison and the explanation
@@ -160,6 +164,9 @@ class MainWindow : public QMainWindow {
   StudyProgressPanel* progress_;
   ArchitectureTablePanel* table_;
   ArchitectureViewPanel* view_;
+  // Made before the chart and the parallel coordinates that mark it, so that
+  // it learns of a new study before they redraw.
+  ChosenFront* chosenFront_;
   ParetoChart* pareto_;
   ComparisonPanel* comparison_;
   MetricBrushes* brushes_;

@@ -15,11 +15,11 @@
 namespace tmsarch::ui {
 
 ExplorePanel::ExplorePanel(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
-                           QWidget* parent)
+                           ChosenFront* front, QWidget* parent)
     : QWidget(parent),
       results_(results),
       brushes_(brushes),
-      view_(new ParallelCoordinatesView(results, brushes, selection)),
+      view_(new ParallelCoordinatesView(results, brushes, selection, front)),
       summary_(new QLabel),
       clear_(new QPushButton(tr("C&lear Brushes"))),
       export_(new QPushButton(tr("E&xport Selection…"))) {

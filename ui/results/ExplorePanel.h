@@ -9,6 +9,7 @@ class QPushButton;
 namespace tmsarch::ui {
 
 class ArchitectureSelection;
+class ChosenFront;
 class MetricBrushes;
 class ParallelCoordinatesView;
 class StudyResults;
@@ -19,7 +20,7 @@ class StudyResults;
 class ExplorePanel : public QWidget {
   Q_OBJECT
  public:
-  ExplorePanel(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
+  ExplorePanel(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection, ChosenFront* front,
                QWidget* parent = nullptr);
 
   ParallelCoordinatesView* view() const { return view_; }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/results/ChosenFront.h"
 #include "ui/results/MetricBrushes.h"
 #include "ui/results/MetricText.h"
 #include "ui/study/StudyResults.h"
@@ -30,8 +31,8 @@ const QColor kNdFront(0xe6, 0x6b, 0x00);
 }  // namespace
 
 ParallelCoordinatesView::ParallelCoordinatesView(StudyResults* results, MetricBrushes* brushes,
-                                                 ArchitectureSelection* selection, QWidget* parent)
-    : QWidget(parent), results_(results), brushes_(brushes), selection_(selection), axes_(allMetrics()) {
+                                                 ArchitectureSelection* selection, ChosenFront* front, QWidget* parent)
+    : QWidget(parent), results_(results), brushes_(brushes), selection_(selection), front_(front), axes_(allMetrics()) {
   setMinimumSize(minimumSizeHint());
   setMouseTracking(false);
   setToolTip(
@@ -45,6 +46,7 @@ ParallelCoordinatesView::ParallelCoordinatesView(StudyResults* results, MetricBr
   connect(results_, &StudyResults::architectureAdded, this, again);
   connect(brushes_, &MetricBrushes::changed, this, qOverload<>(&QWidget::update));
   connect(selection_, &ArchitectureSelection::currentChanged, this, qOverload<>(&QWidget::update));
+  connect(front_, &ChosenFront::axesChanged, this, qOverload<>(&QWidget::update));
   recomputeRanges();
 }
 
@@ -174,7 +176,7 @@ void ParallelCoordinatesView::paintEvent(QPaintEvent*) {
   for (int r : passing) p.drawPath(polyline(r));
   p.setPen(QPen(kPareto, 2));
   for (int r : pareto) p.drawPath(polyline(r));
-  // Members of the front over several metrics at once (defaultFrontAxes),
+  // Members of the front over the metrics chosen in the Pareto chart,
   // dashed over whatever colour they have, so that they show among the rest.
   QPen dashed(kNdFront, 1.6, Qt::DashLine);
   p.setPen(dashed);
@@ -272,11 +274,7 @@ void ParallelCoordinatesView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 std::vector<int> ParallelCoordinatesView::ndFrontRows() const {
-  const std::vector<bool> front = paretoFrontOverN(results_->project(), results_->architectures(), defaultFrontAxes());
-  std::vector<int> rows;
-  for (std::size_t r = 0; r < front.size(); ++r)
-    if (front[r]) rows.push_back(static_cast<int>(r));
-  return rows;
+  return front_->memberRows();
 }
 
 }  // namespace tmsarch::ui

@@ -9,13 +9,14 @@
 namespace tmsarch::ui {
 
 class ArchitectureSelection;
+class ChosenFront;
 class MetricBrushes;
 class StudyResults;
 
 // Every metric of the study on its own vertical axis, lower values at the
 // bottom (a metric better higher says so in its title), one polyline per architecture; the Pareto ones
-// green, the members of the front over several metrics (defaultFrontAxes) dashed, those outside the
-// brushes faint (docs/method.md#exploring-the-metrics).
+// green, the members of the front over the metrics chosen in the Pareto chart (ChosenFront) dashed,
+// those outside the brushes faint (docs/method.md#exploring-the-metrics).
 // Dragging vertically on an axis brushes a range, dragging inside a brush
 // moves it, a click on the axis off the brush clears it. The brushed range is
 // written under its axis with the unit. brushEdited() tells when a drag or a
@@ -23,11 +24,12 @@ class StudyResults;
 class ParallelCoordinatesView : public QWidget {
   Q_OBJECT
  public:
-  // Rows on the front over defaultFrontAxes() together, drawn dashed
+  ParallelCoordinatesView(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
+                          ChosenFront* front, QWidget* parent = nullptr);
+
+  // Rows on the front over the chosen metrics together, drawn dashed
   // (docs/method.md#pareto).
   std::vector<int> ndFrontRows() const;
-  ParallelCoordinatesView(StudyResults* results, MetricBrushes* brushes, ArchitectureSelection* selection,
-                          QWidget* parent = nullptr);
 
   const std::vector<StudyMetric>& axes() const { return axes_; }
   // Widget x of an axis, and the widget y of a value on it (nullopt when the
@@ -69,6 +71,7 @@ class ParallelCoordinatesView : public QWidget {
   StudyResults* results_;
   MetricBrushes* brushes_;
   ArchitectureSelection* selection_;
+  ChosenFront* front_;
   std::vector<StudyMetric> axes_;
   std::vector<std::optional<std::pair<double, double>>> ranges_;
   Drag drag_ = Drag::None;

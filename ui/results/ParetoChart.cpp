@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/results/ChosenFront.h"
 #include "ui/results/MetricText.h"
 #include "ui/results/PremiseBanner.h"
 #include "ui/study/StudyResults.h"
@@ -44,7 +45,8 @@ QString betterSentence(StudyMetric x, StudyMetric y) {
 
 }  // namespace
 
-ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection, QWidget* parent)
+ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection, ChosenFront* chosenFront,
+                         QWidget* parent)
     : QWidget(parent),
       results_(results),
       selection_(selection),
@@ -55,7 +57,7 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
       fit_(new QPushButton(tr("&Fit"))),
       premise_(new PremiseBanner(results)),
       frontAxesButton_(new QPushButton),
-      frontAxes_(defaultFrontAxes()),
+      chosenFront_(chosenFront),
       robust_(plot_) {
   fit_->setToolTip(tr("Show every point again after zooming (wheel) or panning (drag)"));
   auto* axes = new QHBoxLayout;
@@ -80,9 +82,7 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
       std::vector<StudyMetric> checked;
       for (QAction* a : menu->actions())
         if (a->isChecked()) checked.push_back(static_cast<StudyMetric>(a->data().toInt()));
-      frontAxes_ = std::move(checked);
-      updateFrontAxesButton();
-      rebuild();
+      chosenFront_->setAxes(std::move(checked));
     });
   }
   frontAxesButton_->setMenu(menu);
@@ -151,7 +151,11 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
   yChoice_->setCurrentIndex(yChoice_->findData(static_cast<int>(StudyMetric::Objective)));
   connect(xChoice_, &QComboBox::currentIndexChanged, this, [this] { rebuild(); });
   connect(yChoice_, &QComboBox::currentIndexChanged, this, [this] { rebuild(); });
-  setFrontAxes(frontAxes_);
+  connect(chosenFront_, &ChosenFront::axesChanged, this, [this] {
+    showFrontAxes();
+    rebuild();
+  });
+  showFrontAxes();
   connect(plot_, &QCustomPlot::mouseMove, this, &ParetoChart::mouseMoved);
   connect(plot_, &QCustomPlot::mousePress, this, &ParetoChart::mousePressed);
   connect(results_, &StudyResults::reset, this, &ParetoChart::rebuild);
@@ -169,18 +173,22 @@ void ParetoChart::setAxes(StudyMetric x, StudyMetric y) {
 }
 
 void ParetoChart::setFrontAxes(std::vector<StudyMetric> axes) {
-  frontAxes_ = std::move(axes);
+  chosenFront_->setAxes(std::move(axes));
+}
+
+const std::vector<StudyMetric>& ParetoChart::frontAxes() const {
+  return chosenFront_->axes();
+}
+
+// The menu's checks and the button's text say which metrics the front is over.
+void ParetoChart::showFrontAxes() {
+  const std::vector<StudyMetric>& axes = chosenFront_->axes();
   for (QAction* a : frontAxesButton_->menu()->actions()) {
     const QSignalBlocker block(a);
     const auto m = static_cast<StudyMetric>(a->data().toInt());
-    a->setChecked(std::find(frontAxes_.begin(), frontAxes_.end(), m) != frontAxes_.end());
+    a->setChecked(std::find(axes.begin(), axes.end(), m) != axes.end());
   }
-  updateFrontAxesButton();
-  rebuild();
-}
-
-void ParetoChart::updateFrontAxesButton() {
-  frontAxesButton_->setText(tr("Front over %n metric(s)", nullptr, static_cast<int>(frontAxes_.size())));
+  frontAxesButton_->setText(tr("Front over %n metric(s)", nullptr, static_cast<int>(axes.size())));
 }
 
 std::vector<int> ParetoChart::ndFrontRows() const {
@@ -199,15 +207,12 @@ void ParetoChart::rebuild() {
   const auto mx = static_cast<StudyMetric>(xChoice_->currentData().toInt());
   const auto my = static_cast<StudyMetric>(yChoice_->currentData().toInt());
   const std::vector<bool> front = paretoFrontOver(results_->project(), results_->architectures(), mx, my);
-  const std::vector<bool> ndFront = frontAxes_.size() >= 2
-                                        ? paretoFrontOverN(results_->project(), results_->architectures(), frontAxes_)
-                                        : std::vector<bool>(results_->architectures().size(), false);
   points_.clear();
   for (int r = 0; r < results_->count(); ++r) {
     const auto x = results_->metric(r, mx), y = results_->metric(r, my);
     const auto i = static_cast<std::size_t>(r);
     if (x && y && (!shown_ || shown_(r)))
-      points_.push_back({r, *x, *y, i < front.size() && front[i], i < ndFront.size() && ndFront[i]});
+      points_.push_back({r, *x, *y, i < front.size() && front[i], chosenFront_->isMember(r)});
   }
   QVector<double> ax, ay, fx, fy;
   std::vector<Point> frontPoints;

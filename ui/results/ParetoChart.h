@@ -18,6 +18,7 @@ class QPushButton;
 namespace tmsarch::ui {
 
 class ArchitectureSelection;
+class ChosenFront;
 class PremiseBanner;
 class StudyResults;
 
@@ -32,13 +33,15 @@ class StudyResults;
 class ParetoChart : public QWidget {
   Q_OBJECT
  public:
-  ParetoChart(StudyResults* results, ArchitectureSelection* selection, QWidget* parent = nullptr);
+  // `front` is the front over several metrics that the menu of
+  // frontAxesButton() chooses; the parallel coordinates mark the same one.
+  ParetoChart(StudyResults* results, ArchitectureSelection* selection, ChosenFront* front, QWidget* parent = nullptr);
 
   void setAxes(StudyMetric x, StudyMetric y);
   // The metrics of the front in more than two objectives marked on the
   // chart whatever its two axes (docs/method.md#pareto); fewer than two: none.
   void setFrontAxes(std::vector<StudyMetric> axes);
-  const std::vector<StudyMetric>& frontAxes() const { return frontAxes_; }
+  const std::vector<StudyMetric>& frontAxes() const;
   QPushButton* frontAxesButton() const { return frontAxesButton_; }
   std::vector<int> ndFrontRows() const;  // plotted rows on the N-metric front
   // Only rows for which `shown` holds get a point (the brushed ones); all
@@ -73,7 +76,7 @@ class ParetoChart : public QWidget {
     bool front;
     bool ndFront;
   };
-  void updateFrontAxesButton();
+  void showFrontAxes();
 
   StudyResults* results_;
   ArchitectureSelection* selection_;
@@ -85,7 +88,7 @@ class ParetoChart : public QWidget {
   QPushButton* fit_;
   PremiseBanner* premise_;
   QPushButton* frontAxesButton_;
-  std::vector<StudyMetric> frontAxes_;
+  ChosenFront* chosenFront_;
   std::vector<Point> points_;
   ParetoRobustnessOverlay robust_;
   int highlighted_ = -1;
