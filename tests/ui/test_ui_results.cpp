@@ -2,7 +2,8 @@
 // its axes to the data on every change, keeps the legend off the data,
 // zooms and fits back, names a hovered point with both values and says that
 // lower is better, draws the robust front; results go out of date after an edit and are closed by
-// New; quitting with an invalid project does not crash; the parallel coordinates mark the front
+// New; quitting with an invalid project does not crash; the Front Steps panel lists core's steps up
+// the front and a click selects the step's architecture; the parallel coordinates mark the front
 // over the metrics chosen in the Pareto chart.
 #include <qcustomplot.h>
 #include <QApplication>
@@ -15,20 +16,25 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
+#include <QTextBlock>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QWheelEvent>
 #include <functional>
 #include <memory>
 
 #include "core/model/ProjectFile.h"
+#include "core/study/FrontSteps.h"
 #include "core/study/Pareto.h"
 #include "tests/ui/UiTestSupport.h"
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/ResultsWorkspace.h"
+#include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ChosenFront.h"
 #include "ui/results/DiscoveryPanel.h"
 #include "ui/results/ExplorePanel.h"
+#include "ui/results/FrontStepsPanel.h"
 #include "ui/results/ParallelCoordinatesView.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/ResultsBanner.h"
@@ -415,6 +421,71 @@ class ResultsTest : public QObject {
     QVERIFY(!w->isVisible());
     delete w;  // crashed here: the title update read the destroyed document
   }
+  // Each step up the front with what it adds and buys, as core's frontSteps
+  // gives it, in the objective's decimals; a click on a step selects its more
+  // complex architecture in every panel; F1 opens the guide at the panel.
+  void frontStepsListWhatEachStepBuysAndAClickSelectsIt() {
+    MainWindow w;
+    QVERIFY(showOnResultsTab(w));
+    const StudyResult study = steppedStudy(w.document()->project());
+    showResults(w, study);
+    FrontStepsPanel* panel = w.frontSteps();
+    w.workspace()->showPanel(panel);
+    QTRY_VERIFY(w.workspace()->isPanelInFront(panel));
+    QTableWidget* table = panel->table();
+    // Worked out by hand: 1.70 - 1.62 over 3 parts, 1.62 - 1.55 over 5.
+    const QStringList expected[] = {{"arch-001", "arch-004", "3", "0.0800", "0.0267"},
+                                    {"arch-004", "arch-009", "5", "0.0700", "0.0140"}};
+    const std::vector<FrontStep> steps = frontSteps(study.architectures);
+    QCOMPARE(steps.size(), std::size_t(2));
+    QCOMPARE(table->rowCount(), 2);
+    for (int r = 0; r < 2; ++r) {
+      QStringList row;
+      for (int c = 0; c < FrontStepsPanel::ColumnCount; ++c) row << table->item(r, c)->text();
+      QCOMPARE(row, expected[r]);
+      const FrontStep& step = steps[static_cast<std::size_t>(r)];
+      QCOMPARE(row[FrontStepsPanel::From], QString::fromStdString(step.from));
+      QCOMPARE(row[FrontStepsPanel::To], QString::fromStdString(step.to));
+      QCOMPARE(row[FrontStepsPanel::AddedParts].toInt(), step.addedParts);
+      QCOMPARE(row[FrontStepsPanel::Gain], QString::number(step.gain, 'f', 4));
+      QCOMPARE(row[FrontStepsPanel::GainPerPart], QString::number(*step.gainPerPart(), 'f', 4));
+    }
+    QCOMPARE(panel->summaryText(),
+             QString("2 step(s) up the front over complexity factor and performance objective, from the simplest "
+                     "architecture on it to the most complex; a click selects the step's more complex "
+                     "architecture."));
+
+    // A click on the second step selects arch-009 (row 8) in the table, on the chart and in the drawing.
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      table->visualItemRect(table->item(1, FrontStepsPanel::Gain)).center());
+    QCOMPARE(w.selection()->current(), 8);
+    QCOMPARE(w.architectureTable()->selectedRow(), 8);
+    QCOMPARE(w.paretoChart()->highlightedRow(), 8);
+    // Selected elsewhere, arch-004 marks its step; one on no step marks none.
+    w.selection()->setCurrent(3);
+    QCOMPARE(table->selectionModel()->selectedRows().size(), 1);
+    QCOMPARE(table->selectionModel()->selectedRows().front().row(), 0);
+    w.selection()->setCurrent(5);
+    QVERIFY(table->selectionModel()->selectedRows().isEmpty());
+
+    // F1 in the panel opens the guide at it.
+    table->setFocus();
+    QString top;
+    whenShown([] { return QApplication::activeModalWidget(); },
+              [&](QWidget* modal) {
+                if (auto* browser = modal->findChild<QTextBrowser*>())
+                  top = browser->cursorForPosition(QPoint(4, 4)).block().text();
+                QTest::keyClick(modal, Qt::Key_Escape);
+              });
+    QTest::keyClick(table, Qt::Key_F1);
+    QCOMPARE(top, QString("Front Steps"));
+
+    // A front of one architecture has no step, and says so.
+    showResults(w, handMadeStudy(w.document()->project()));
+    QCOMPARE(table->rowCount(), 0);
+    QCOMPARE(panel->summaryText(), QString("The front has a single architecture: there is no step up it."));
+  }
+
   // The parallel coordinates dash the members of the front over the metrics
   // chosen in the Pareto chart's menu: exactly core's non-dominated sort
   // (paretoRanksN) over those metrics, each in its sense.

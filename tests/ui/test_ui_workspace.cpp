@@ -37,6 +37,7 @@
 #include "ui/results/DrawingLegend.h"
 #include "ui/results/ExplanationPanel.h"
 #include "ui/results/ExplorePanel.h"
+#include "ui/results/FrontStepsPanel.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/study/StudyResults.h"
@@ -138,9 +139,9 @@ class WorkspaceTest : public QObject {
     MainWindow w;
     open(w);
     ResultsWorkspace* ws = w.workspace();
-    for (QWidget* panel :
-         std::initializer_list<QWidget*>{w.architectureTable(), w.architectureView(), w.paretoChart(), w.explore(),
-                                         w.explanation(), w.comparison(), w.timeSeries(), w.discovery()}) {
+    for (QWidget* panel : std::initializer_list<QWidget*>{w.architectureTable(), w.architectureView(), w.paretoChart(),
+                                                          w.explore(), w.explanation(), w.frontSteps(), w.comparison(),
+                                                          w.timeSeries(), w.discovery()}) {
       QDockWidget* dock = ws->dockOf(panel);
       QVERIFY2(dock, panel->metaObject()->className());
       QVERIFY(dock->features() & QDockWidget::DockWidgetClosable);

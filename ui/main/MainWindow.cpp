@@ -44,6 +44,7 @@
 #include "ui/results/DiscoveryPanel.h"
 #include "ui/results/ExplanationPanel.h"
 #include "ui/results/ExplorePanel.h"
+#include "ui/results/FrontStepsPanel.h"
 #include "ui/results/MetricBrushes.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/ResultsBanner.h"
@@ -80,6 +81,7 @@ MainWindow::MainWindow(QWidget* parent)
       brushes_(new MetricBrushes(results_, this)),
       explore_(new ExplorePanel(results_, brushes_, selection_, chosenFront_)),
       explanation_(new ExplanationPanel(results_, brushes_)),
+      frontSteps_(new FrontStepsPanel(results_, selection_)),
       workspace_(new ResultsWorkspace),
       series_(new TimeSeriesPanel(results_, selection_)),
       banner_(new ResultsBanner),
@@ -137,6 +139,9 @@ MainWindow::MainWindow(QWidget* parent)
   workspace_->addPanel(explanation_, QStringLiteral("explanation"), tr("Why These"),
                        tr("The structural features that set the Pareto set (or the brushed set) apart from the rest, "
                           "with the held-out accuracy of the rule"));
+  workspace_->addPanel(frontSteps_, QStringLiteral("frontsteps"), tr("Front Steps"),
+                       tr("Each step up the Pareto front: the valves and junctions it adds and the objective they "
+                          "buy; click a step to select its architecture"));
   workspace_->addPanel(seriesArea, QStringLiteral("timeseries"), tr("Time Series"),
                        tr("The selected architecture's temperatures, powers and modes over the scenario chosen"));
   workspace_->finishSetup();

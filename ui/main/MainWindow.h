@@ -25,6 +25,7 @@ class ComponentLibraryEditor;
 class DiscoveryPanel;
 class ExplanationPanel;
 class ExplorePanel;
+class FrontStepsPanel;
 class MetricBrushes;
 class ModeEditor;
 class ParetoChart;
@@ -104,6 +105,7 @@ class MainWindow : public QMainWindow {
   // The front over several metrics chosen in the Pareto chart, which the
   // parallel coordinates mark too.
   ChosenFront* chosenFront() const { return chosenFront_; }
+  FrontStepsPanel* frontSteps() const { return frontSteps_; }
   ComparisonPanel* comparison() const { return comparison_; }
   // The parallel-coordinates view of every metric and its brushes, which
   // filter the table, the Pareto chart, the comparison and the explanation
@@ -172,6 +174,7 @@ class MainWindow : public QMainWindow {
   MetricBrushes* brushes_;
   ExplorePanel* explore_;
   ExplanationPanel* explanation_;
+  FrontStepsPanel* frontSteps_;
   ResultsWorkspace* workspace_;
   DiscoveryPanel* discovery_ = nullptr;
   TimeSeriesPanel* series_;

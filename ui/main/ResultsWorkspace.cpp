@@ -157,13 +157,14 @@ void ResultsWorkspace::arrange(bool wide) {
   QDockWidget* pareto = dock("pareto");
   QDockWidget* metrics = dock("metrics");
   QDockWidget* explanation = dock("explanation");
+  QDockWidget* steps = dock("frontsteps");
   QDockWidget* series = dock("timeseries");
   for (QDockWidget* d : docks_) {
     removeDockWidget(d);
     d->setFloating(false);
   }
   // Left column: the table over the charts (Pareto, all metrics, the
-  // explanation in tabs); then the drawing (with the comparison and the
+  // explanation and the front steps in tabs); then the drawing (with the comparison and the
   // discovery curve in tabs) and the time series, under the drawing on a
   // 1280-pixel screen, in a column of its own on a wide one.
   addDockWidget(Qt::LeftDockWidgetArea, table);
@@ -173,6 +174,7 @@ void ResultsWorkspace::arrange(bool wide) {
   if (!wide) splitDockWidget(drawing, series, Qt::Vertical);
   tabifyDockWidget(pareto, metrics);
   tabifyDockWidget(metrics, explanation);
+  tabifyDockWidget(explanation, steps);
   tabifyDockWidget(drawing, comparison);
   tabifyDockWidget(comparison, discovery);
   for (QDockWidget* d : docks_) d->show();

@@ -10,8 +10,8 @@ class QToolButton;
 namespace tmsarch::ui {
 
 // The Results tab as a workspace of panels (the architecture table, the
-// drawing, the Pareto chart, all metrics, the explanation, the comparison,
-// the time series, the discovery curve): each a dock that can be moved,
+// drawing, the Pareto chart, all metrics, the explanation, the front steps,
+// the comparison, the time series, the discovery curve): each a dock that can be moved,
 // tabbed with another, floated, closed (View → Panels brings it back) and
 // maximised to the whole workspace and back. The arrangement is kept
 // between runs (QSettings, with a version so that a layout of an older set
@@ -47,8 +47,9 @@ class ResultsWorkspace : public QMainWindow {
   void saveLayout() const;
   bool restoreLayout();  // false when nothing saved (or of another version)
 
-  // The version of the saved layout; raise it when panels are added or renamed.
-  static constexpr int LayoutVersion = 1;
+  // The version of the saved layout; raise it when panels are added or renamed
+  // (2: the front steps).
+  static constexpr int LayoutVersion = 2;
   // Wide: three columns (1920×1080 and up); otherwise two (1280×800).
   static bool wideScreen(int width);
 
