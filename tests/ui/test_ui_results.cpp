@@ -422,7 +422,7 @@ class ResultsTest : public QObject {
     delete w;  // crashed here: the title update read the destroyed document
   }
   // Each step up the front with what it adds and buys, as core's frontSteps
-  // gives it, in the objective's decimals; a click on a step selects its more
+  // gives it, in the objective's decimals (two more for the gain per part); a click on a step selects its more
   // complex architecture in every panel; F1 opens the guide at the panel.
   void frontStepsListWhatEachStepBuysAndAClickSelectsIt() {
     MainWindow w;
@@ -434,8 +434,8 @@ class ResultsTest : public QObject {
     QTRY_VERIFY(w.workspace()->isPanelInFront(panel));
     QTableWidget* table = panel->table();
     // Worked out by hand: 1.70 - 1.62 over 3 parts, 1.62 - 1.55 over 5.
-    const QStringList expected[] = {{"arch-001", "arch-004", "3", "0.0800", "0.0267"},
-                                    {"arch-004", "arch-009", "5", "0.0700", "0.0140"}};
+    const QStringList expected[] = {{"arch-001", "arch-004", "3", "0.0800", "0.026667"},
+                                    {"arch-004", "arch-009", "5", "0.0700", "0.014000"}};
     const std::vector<FrontStep> steps = frontSteps(study.architectures);
     QCOMPARE(steps.size(), std::size_t(2));
     QCOMPARE(table->rowCount(), 2);
@@ -448,7 +448,7 @@ class ResultsTest : public QObject {
       QCOMPARE(row[FrontStepsPanel::To], QString::fromStdString(step.to));
       QCOMPARE(row[FrontStepsPanel::AddedParts].toInt(), step.addedParts);
       QCOMPARE(row[FrontStepsPanel::Gain], QString::number(step.gain, 'f', 4));
-      QCOMPARE(row[FrontStepsPanel::GainPerPart], QString::number(*step.gainPerPart(), 'f', 4));
+      QCOMPARE(row[FrontStepsPanel::GainPerPart], QString::number(*step.gainPerPart(), 'f', 6));
     }
     QCOMPARE(panel->summaryText(),
              QString("2 step(s) up the front over complexity factor and performance objective, from the simplest "

@@ -13,9 +13,10 @@
 namespace tmsarch::ui {
 namespace {
 
-// The objective's decimals as every table of the project shows it.
-QString objectiveNumber(double value) {
-  return QString::number(value, 'f', metricDecimals(StudyMetric::Objective));
+// The objective's decimals as every table of the project shows it; the gain
+// per part, a fraction of a gain, with two more so that its first digits show.
+QString objectiveNumber(double value, int moreDecimals = 0) {
+  return QString::number(value, 'f', metricDecimals(StudyMetric::Objective) + moreDecimals);
 }
 
 QTableWidgetItem* cell(const QString& text, bool number) {
@@ -31,8 +32,10 @@ FrontStepsPanel::FrontStepsPanel(StudyResults* results, ArchitectureSelection* s
     : QWidget(parent), results_(results), selection_(selection), table_(new QTableWidget), summary_(new QLabel) {
   table_->setColumnCount(ColumnCount);
   const QString objective = metricName(StudyMetric::Objective);
-  table_->setHorizontalHeaderLabels({tr("from"), tr("to"), tr("added valves\nand junctions"),
-                                     tr("%1\ngained").arg(objective), tr("gained per\nadded part")});
+  // Short headers, so that five columns fit half a 1280-pixel screen; the
+  // tooltips say them in full.
+  table_->setHorizontalHeaderLabels(
+      {tr("from"), tr("to"), tr("added valves\nand junctions"), tr("objective\ngained"), tr("gained per\nadded part")});
   table_->horizontalHeaderItem(AddedParts)
       ->setToolTip(tr("The %1 of the more complex architecture minus that of the simpler one: valves, T-junctions "
                       "and cross-junctions added")
@@ -76,7 +79,7 @@ void FrontStepsPanel::rebuild() {
     table_->setItem(r, To, cell(QString::fromStdString(s.to), false));
     table_->setItem(r, AddedParts, cell(QString::number(s.addedParts), true));
     table_->setItem(r, Gain, cell(objectiveNumber(s.gain), true));
-    table_->setItem(r, GainPerPart, cell(perPart ? objectiveNumber(*perPart) : QStringLiteral("–"), true));
+    table_->setItem(r, GainPerPart, cell(perPart ? objectiveNumber(*perPart, 2) : QStringLiteral("–"), true));
   }
   if (results_->count() == 0)
     summary_->setText(tr("Run a study to see what each step up the front buys."));
