@@ -1,9 +1,12 @@
 // Shows the Results workspace, the comparison and the drawing with its
 // legend one after the other on a real X display of the given size, for a
 // screen grabber to take (see packaging/workspace-screenshots.sh):
-//   workspace_screenshots STUDY_DIR HANDSHAKE_DIR WIDTH HEIGHT
+//   workspace_screenshots STUDY_DIR HANDSHAKE_DIR WIDTH HEIGHT [--front-steps]
 // For each view it writes HANDSHAKE_DIR/NAME.ready and waits for
 // HANDSHAKE_DIR/NAME.taken. STUDY_DIR is a finished `tmsarch-cli study --out`.
+// With --front-steps it then shows the Front Steps panel in front
+// ("front-steps") and the Study tab with the objective's terms
+// ("study-objective"), for checking their layout at that size.
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -17,6 +20,7 @@
 #include "ui/main/ResultsWorkspace.h"
 #include "ui/results/ArchitectureViewPanel.h"
 #include "ui/results/ComparisonPanel.h"
+#include "ui/results/FrontStepsPanel.h"
 #include "ui/study/StudyResults.h"
 
 using namespace tmsarch;
@@ -98,6 +102,14 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 100 && c->drawingPending(); ++i) QTest::qWait(100);
   if (!handOver(handshake, QStringLiteral("comparison"))) return 1;
   w.workspace()->restoreFromMaximised();
+  w.selection()->setCompare(-1);
+
+  if (argc > 5 && QString::fromLocal8Bit(argv[5]) == QStringLiteral("--front-steps")) {
+    w.workspace()->showPanel(w.frontSteps());
+    if (!handOver(handshake, QStringLiteral("front-steps"))) return 1;
+    w.tabs()->setCurrentIndex(MainWindow::StudyTab);
+    if (!handOver(handshake, QStringLiteral("study-objective"))) return 1;
+  }
   w.document()->undoStack()->setClean();
   return 0;
 }
