@@ -39,16 +39,19 @@
 #include "ui/results/ArchitectureTableModel.h"
 #include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ArchitectureViewPanel.h"
+#include "ui/results/ChosenFront.h"
 #include "ui/results/ComparisonPanel.h"
 #include "ui/results/DiscoveryPanel.h"
 #include "ui/results/ExplanationPanel.h"
 #include "ui/results/ExplorePanel.h"
+#include "ui/results/FrontStepsPanel.h"
 #include "ui/results/MetricBrushes.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/ResultsBanner.h"
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/scenarios/ScenarioEditor.h"
 #include "ui/scenarios/ScenarioTable.h"
+#include "ui/study/ObjectiveEditor.h"
 #include "ui/study/StudyProgressPanel.h"
 #include "ui/study/StudyResults.h"
 #include "ui/study/StudyRunner.h"
@@ -72,11 +75,13 @@ MainWindow::MainWindow(QWidget* parent)
       progress_(new StudyProgressPanel),
       table_(new ArchitectureTablePanel(results_, selection_)),
       view_(new ArchitectureViewPanel(results_, selection_)),
-      pareto_(new ParetoChart(results_, selection_)),
+      chosenFront_(new ChosenFront(results_, this)),
+      pareto_(new ParetoChart(results_, selection_, chosenFront_)),
       comparison_(new ComparisonPanel(results_, selection_)),
       brushes_(new MetricBrushes(results_, this)),
-      explore_(new ExplorePanel(results_, brushes_, selection_)),
+      explore_(new ExplorePanel(results_, brushes_, selection_, chosenFront_)),
       explanation_(new ExplanationPanel(results_, brushes_)),
+      frontSteps_(new FrontStepsPanel(results_, selection_)),
       workspace_(new ResultsWorkspace),
       series_(new TimeSeriesPanel(results_, selection_)),
       banner_(new ResultsBanner),
@@ -134,6 +139,9 @@ MainWindow::MainWindow(QWidget* parent)
   workspace_->addPanel(explanation_, QStringLiteral("explanation"), tr("Why These"),
                        tr("The structural features that set the Pareto set (or the brushed set) apart from the rest, "
                           "with the held-out accuracy of the rule"));
+  workspace_->addPanel(frontSteps_, QStringLiteral("frontsteps"), tr("Front Steps"),
+                       tr("Each step up the Pareto front: the valves and junctions it adds and the objective they "
+                          "buy; click a step to select its architecture"));
   workspace_->addPanel(seriesArea, QStringLiteral("timeseries"), tr("Time Series"),
                        tr("The selected architecture's temperatures, powers and modes over the scenario chosen"));
   workspace_->finishSetup();
@@ -163,7 +171,13 @@ MainWindow::MainWindow(QWidget* parent)
   tabs_->addTab(modes_, tr("&Modes"));
   tabs_->addTab(components_, tr("Com&ponents"));
   tabs_->addTab(scenarios_, tr("&Scenarios"));
-  tabs_->addTab(studyPage, tr("S&tudy"));
+  // In a scroll area: the settings, the objective's terms and the progress
+  // need more than a 700-pixel screen's height, and the window must fit one.
+  auto* studyArea = new QScrollArea;
+  studyArea->setWidget(studyPage);
+  studyArea->setWidgetResizable(true);
+  studyArea->setFrameShape(QFrame::NoFrame);
+  tabs_->addTab(studyArea, tr("S&tudy"));
   tabs_->addTab(resultsPage, tr("&Results"));
   tabs_->setTabToolTip(ModesTab, tr("Operating modes and their constraint graphs (Ctrl+1)"));
   tabs_->setTabToolTip(ComponentsTab, tr("Component library (Ctrl+2)"));
@@ -353,8 +367,11 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   guide_ = help->addAction(tr("&Guide"), QKeySequence(Qt::Key_F1), this, [this] {
-    // F1 in a Results panel opens the guide at that panel.
+    // F1 in a Results panel opens the guide at that panel, in the objective
+    // editor at the objective.
     QString section;
+    if (tabs_->currentIndex() == StudyTab && settings_->objectiveEditor()->isAncestorOf(QApplication::focusWidget()))
+      section = QStringLiteral("objective");
     if (tabs_->currentIndex() == ResultsTab) {
       section = QStringLiteral("results");
       for (QWidget* w = QApplication::focusWidget(); w; w = w->parentWidget())

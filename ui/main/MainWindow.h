@@ -19,11 +19,13 @@ namespace tmsarch::ui {
 class ArchitectureSelection;
 class ArchitectureTablePanel;
 class ArchitectureViewPanel;
+class ChosenFront;
 class ComparisonPanel;
 class ComponentLibraryEditor;
 class DiscoveryPanel;
 class ExplanationPanel;
 class ExplorePanel;
+class FrontStepsPanel;
 class MetricBrushes;
 class ModeEditor;
 class ParetoChart;
@@ -100,6 +102,10 @@ class MainWindow : public QMainWindow {
   ArchitectureTablePanel* architectureTable() const { return table_; }
   ArchitectureViewPanel* architectureView() const { return view_; }
   ParetoChart* paretoChart() const { return pareto_; }
+  // The front over several metrics chosen in the Pareto chart, which the
+  // parallel coordinates mark too.
+  ChosenFront* chosenFront() const { return chosenFront_; }
+  FrontStepsPanel* frontSteps() const { return frontSteps_; }
   ComparisonPanel* comparison() const { return comparison_; }
   // The parallel-coordinates view of every metric and its brushes, which
   // filter the table, the Pareto chart, the comparison and the explanation
@@ -160,11 +166,15 @@ class MainWindow : public QMainWindow {
   StudyProgressPanel* progress_;
   ArchitectureTablePanel* table_;
   ArchitectureViewPanel* view_;
+  // Made before the chart and the parallel coordinates that mark it, so that
+  // it learns of a new study before they redraw.
+  ChosenFront* chosenFront_;
   ParetoChart* pareto_;
   ComparisonPanel* comparison_;
   MetricBrushes* brushes_;
   ExplorePanel* explore_;
   ExplanationPanel* explanation_;
+  FrontStepsPanel* frontSteps_;
   ResultsWorkspace* workspace_;
   DiscoveryPanel* discovery_ = nullptr;
   TimeSeriesPanel* series_;
