@@ -3,6 +3,7 @@
 add_library(tmsarch_pdf STATIC
   PdfReport.h PdfReport.cpp
   PdfLayout.h PdfLayout.cpp
+  PdfFigure.h PdfFigure.cpp
   GuiApplication.h GuiApplication.cpp
 )
 target_include_directories(tmsarch_pdf PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 #include <QPainter>
 #include <QSvgRenderer>
 
+#include "ui/pdf/PdfFigure.h"
+
 namespace tmsarch {
 namespace {
 
@@ -201,12 +203,7 @@ void PdfLayout::figure(const ReportFigure& fig) {
   }
   ensureSpace(h + captionHeight + pt(4));
   const QRectF target(content_.left() + (content_.width() - w) / 2, y_, w, h);
-  if (renderer.isValid()) {
-    // SVG text without a font-style takes the painter's font: reset it so a
-    // chart after an italic caption is not drawn in italics.
-    painter_.setFont(font(9));
-    renderer.render(&painter_, target);
-  } else {
+  if (!renderer.isValid() || !drawSvgFigure(painter_, device_, QByteArray::fromStdString(fig.svg), target)) {
     painter_.setPen(QColor(0xb0, 0, 0));
     painter_.setFont(font(9));
     painter_.drawRect(target);
