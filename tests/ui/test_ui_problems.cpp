@@ -9,8 +9,14 @@
 #include <QTableWidget>
 #include <QTest>
 
+#include <QRegularExpression>
+#include <cmath>
+#include <functional>
+#include <limits>
+
 #include "core/model/ModeAnalysis.h"
 #include "core/model/ProjectFile.h"
+#include "core/model/ProjectValidator.h"
 #include "tests/ui/UiTestSupport.h"
 #include "ui/components/ComponentLibraryEditor.h"
 #include "ui/document/ProjectDocument.h"
@@ -47,12 +53,430 @@ void verifyInUserWords(const QString& text) {
     QVERIFY2(!text.contains(QLatin1String(banned)), qPrintable(QString("\"%1\" in: %2").arg(banned, text)));
 }
 
+// One rule of the project validator: what breaks it, where the validator
+// says the problem is, a piece of its message that tells it from the other
+// rules at that place, and the names and values the user must read in it.
+struct BrokenRule {
+  const char* rule;
+  std::function<void(Project&)> breakIt;
+  std::string where;
+  std::string messagePart;
+  QStringList mustSay;
+};
+
+// Raw file spellings and leftovers of the translation into words.
+QString firstRawWord(const QString& text) {
+  static const QRegularExpression raw(
+      QStringLiteral(
+          R"((an entry|\bnull\b|\bnan\b|\binf\b|\d[eE][+-]?\d|[{}]|degC|\b[a-z][a-z0-9]*_[A-Za-z0-9_]+\b|)"
+          R"(/(modes|components|scenarios|pump_priority|parameters|study|uncertainty|brushes|objective)\b))"),
+      QRegularExpression::CaseInsensitiveOption);
+  const QRegularExpressionMatch m = raw.match(text);
+  return m.hasMatch() ? m.captured() : QString();
+}
+
 }  // namespace
 
 class ProblemsTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { test::isolateSettings(); }
+
+  // Every rule of ProjectValidator.cpp (and the mode analysis and objective
+  // checks it runs), broken one at a time in the default project, read as
+  // the problem panel shows it: the component, mode and value names stay,
+  // no file key, pointer, "null", "nan" or exponent is left.
+  void everyValidationRuleIsSaidInTheUsersWords() {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    auto edge = [](const Project& p, const char* from, const char* to) {
+      return HeatTransfer{p.componentIndex(from), p.componentIndex(to)};
+    };
+    const std::vector<BrokenRule> rules = {
+        {"no components", [](Project& p) { p.components.clear(); }, "/components", "no components", {"components"}},
+        {"duplicate id", [](Project& p) { p.components[1].id = "LCC"; }, "/components/1/id", "duplicate", {"LCC"}},
+        {"duplicate name",
+         [](Project& p) { p.components[1].name = p.components[0].name; },
+         "/components/1/name",
+         "duplicate",
+         {QString::fromStdString(defaultProject().components[0].name)}},
+        {"empty id", [](Project& p) { p.components[2].id.clear(); }, "/components/2/id", "empty", {"id"}},
+        {"long id",
+         [](Project& p) { p.components[2].id = std::string(40, 'C'); },
+         "/components/2/id",
+         "longer",
+         {QString(40, 'C'), "32"}},
+        {"id characters", [](Project& p) { p.components[2].id = "CA B"; }, "/components/2/id", "characters", {"CA B"}},
+        {"junction id",
+         [](Project& p) { p.components[2].id = "J12"; },
+         "/components/2/id",
+         "reserved",
+         {"J12", "J12X"}},
+        {"parameter out of range",
+         [](Project& p) { p.components[4].params["motor_loss_share"] = 5; },
+         "/components/4/params/motor_loss_share",
+         "out of range",
+         {"Component DT", "motor loss share", "5", "0 and 1"}},
+        {"parameter NaN",
+         [&](Project& p) { p.components[4].params["motor_loss_share"] = nan; },
+         "/components/4/params/motor_loss_share",
+         "NaN",
+         {"Component DT", "not a number"}},
+        {"parameter infinite",
+         [&](Project& p) { p.components[4].params["motor_loss_share"] = inf; },
+         "/components/4/params/motor_loss_share",
+         "infinite",
+         {"Component DT", "infinite"}},
+        {"parameter negative",
+         [](Project& p) { p.components[4].params["motor_loss_share"] = -0.5; },
+         "/components/4/params/motor_loss_share",
+         "negative",
+         {"Component DT", "-0.5"}},
+        {"unknown parameter",
+         [](Project& p) { p.components[3].params["colour_code"] = 1; },
+         "/components/3/params/colour_code",
+         "no parameter",
+         {"Component BAT", "colour code", "battery"}},
+        {"pump out of range",
+         [](Project& p) { p.components[0].pump->head_kPa = 1e7; },
+         "/components/0/pump/head_kPa",
+         "out of range",
+         {"Component LCC", "pump head (kPa)", "10 000 000"}},
+        {"loss shares",
+         [](Project& p) {
+           p.components[4].params["motor_loss_share"] = 0.5;
+           p.components[4].params["controller_loss_share"] = 0.25;
+         },
+         "/components/4/params",
+         "add up",
+         {"Component DT", "0.75", "motor loss share", "controller loss share"}},
+        {"radiator without air",
+         [](Project& p) {
+           p.components[5].params["fan_air_kg_per_s"] = 0;
+           p.components[5].params["ram_area_m2"] = 0;
+         },
+         "/components/5/params",
+         "no air",
+         {"Component RAD1, parameters", "fan air (kg/s)", "ram area (m²)"}},
+        {"resistance",
+         [](Project& p) {
+           p.components[2].params["dp_nominal_kPa"] = 1000;
+           p.components[2].params["flow_nominal_Lpm"] = 0.01;
+         },
+         "/components/2/params",
+         "drops",
+         {"CAB", "1000", "0.01", "nominal"}},
+        {"unknown pumped component", [](Project& p) { p.pumpPriority.push_back("NOPE"); }, "", "unknown", {"NOPE"}},
+        {"priority without pump", [](Project& p) { p.pumpPriority.push_back("BAT"); }, "", "no pump", {"BAT"}},
+        {"priority twice",
+         [](Project& p) { p.pumpPriority.push_back(p.pumpPriority[0]); },
+         "",
+         "twice",
+         {QString::fromStdString(defaultProject().pumpPriority[0])}},
+        {"no modes", [](Project& p) { p.modes.clear(); }, "/modes", "no operating modes", {"modes"}},
+        {"mode number",
+         [](Project& p) { p.modes[0].number = 0; },
+         "/modes/0/number",
+         "out of range",
+         {"0", "1 000 000"}},
+        {"duplicate mode number",
+         [](Project& p) { p.modes[1].number = p.modes[0].number; },
+         "/modes/1/number",
+         "duplicate",
+         {QString("Mode %1").arg(defaultProject().modes[0].number)}},
+        {"no heat transfers",
+         [](Project& p) { p.modes[1].edges.clear(); },
+         "/modes/1/edges",
+         "no heat transfers",
+         {QString("Mode %1").arg(defaultProject().modes[1].number), "heat transfer"}},
+        {"unknown end",
+         [](Project& p) { p.modes[0].edges[0].to = 99; },
+         "/modes/0/edges/0",
+         "does not exist",
+         {QString("Mode %1").arg(defaultProject().modes[0].number), "heat transfer 1"}},
+        {"self-loop",
+         [](Project& p) { p.modes[0].edges[0].to = p.modes[0].edges[0].from; },
+         "/modes/0/edges/0",
+         "self-loop",
+         {QString::fromStdString(defaultProject().components[defaultProject().modes[0].edges[0].from].id)}},
+        {"duplicate heat transfer",
+         [](Project& p) { p.modes[0].edges.push_back(p.modes[0].edges[0]); },
+         "",
+         "duplicate heat transfer",
+         {"also heat transfer 1", "remove heat transfer 4"}},
+        {"reverse heat transfer",
+         [](Project& p) {
+           const HeatTransfer h = p.modes[0].edges[0];
+           p.modes[0].edges.push_back({h.to, h.from});
+         },
+         "",
+         "reverse",
+         {"reverse of heat transfer 1"}},
+        {"band bound",
+         [](Project& p) { p.modes[0].conditions.ambient_C.lo = -500; },
+         "/modes/0/conditions/ambient_C/min",
+         "out of range",
+         {"ambient (°C), min", "-500", "-273.15"}},
+        {"empty band",
+         [](Project& p) {
+           p.modes[0].conditions.battery_C = {30, 10};
+         },
+         "/modes/0/conditions/battery_C",
+         "empty",
+         {"battery", "30", "10"}},
+        {"single-temperature band",
+         [](Project& p) {
+           p.modes[0].conditions.battery_C = {20, 20};
+         },
+         "/modes/0/conditions/battery_C",
+         "single",
+         {"battery", "20"}},
+        {"cabin need and action",
+         [](Project& p) {
+           p.modes[0].conditions.cabin = CabinNeed::Cool;
+           p.modes[0].conditions.cabinAction = ThermalAction::HeatActive;
+         },
+         "/modes/0/conditions/cabin_action",
+         "contradicts",
+         {"cabin action", "cool", "heat"}},
+        {"charging while driving",
+         [](Project& p) {
+           p.modes[0].conditions.season = Season::Charging;
+           p.modes[0].conditions.vehicle = VehicleState::Driving;
+         },
+         "/modes/0/conditions/vehicle",
+         "charging-season",
+         {"charging"}},
+        {"heating action on a giver",
+         [&](Project& p) {
+           p.modes[0].edges = {edge(p, "BAT", "LCC")};
+           p.modes[0].conditions.batteryAction = ThermalAction::HeatActive;
+         },
+         "/modes/0/conditions/battery_action",
+         "only gives",
+         {"BAT", "battery action"}},
+        {"cooling action on a receiver",
+         [&](Project& p) {
+           p.modes[0].edges = {edge(p, "LCC", "BAT")};
+           p.modes[0].conditions.batteryAction = ThermalAction::CoolActive;
+         },
+         "/modes/0/conditions/battery_action",
+         "only receives",
+         {"BAT", "battery action"}},
+        {"action without its component",
+         [&](Project& p) {
+           p.modes[0].edges = {edge(p, "LCC", "CAB")};
+           p.modes[0].conditions.drivetrainAction = ThermalAction::CoolActive;
+         },
+         "/modes/0/conditions/drivetrain_action",
+         "takes part",
+         {"drivetrain action", "drivetrain"}},
+        {"group without a pump",
+         [&](Project& p) { p.modes[0].edges = {edge(p, "CAB", "BAT")}; },
+         "/modes/0/edges",
+         "has no pumped component",
+         {"CAB", "BAT"}},
+        {"group without a hub",
+         [&](Project& p) {
+           p.modes[0].edges = {edge(p, "LCC", "CAB"), edge(p, "CAB", "BAT")};
+         },
+         "/modes/0/edges",
+         "end of every one",
+         {"LCC", "CAB", "BAT"}},
+        {"repeated mode",
+         [](Project& p) {
+           Mode copy = p.modes[0];
+           copy.number = 77;
+           p.modes.push_back(copy);
+         },
+         "",
+         "repeats",
+         {"77", QString::number(defaultProject().modes[0].number)}},
+        {"contradicting modes",
+         [&](Project& p) {
+           Mode copy = p.modes[0];
+           copy.number = 78;
+           copy.edges = {edge(p, "DT", "RAD2")};
+           p.modes.push_back(copy);
+         },
+         "",
+         "contradict",
+         {"78", "°C"}},
+        {"scenario without a name",
+         [](Project& p) { p.scenarios[0].name.clear(); },
+         "/scenarios/0/name",
+         "without a name",
+         {"Scenario 1"}},
+        {"duplicate scenario",
+         [](Project& p) { p.scenarios[1].name = p.scenarios[0].name; },
+         "/scenarios/1/name",
+         "duplicate",
+         {QString::fromStdString(defaultProject().scenarios[0].name)}},
+        {"undefined mode",
+         [](Project& p) { p.scenarios[0].mode = 99; },
+         "/scenarios/0/mode",
+         "does not define",
+         {"99", QString::fromStdString(defaultProject().scenarios[0].name)}},
+        {"empty cycle",
+         [](Project& p) { p.scenarios[0].cycle.clear(); },
+         "/scenarios/0/cycle",
+         "empty",
+         {"drive cycle"}},
+        {"unknown cycle",
+         [](Project& p) { p.scenarios[0].cycle = "UDSS"; },
+         "/scenarios/0/cycle",
+         "unknown",
+         {"UDSS", "UDDS"}},
+        {"scenario range",
+         [](Project& p) { p.scenarios[0].duration_s = 1e8; },
+         "/scenarios/0/duration_s",
+         "out of range",
+         {"duration (s)", "100 000 000", "10 000 000"}},
+        {"model parameter",
+         [](Project& p) { p.parameters.vehicle.mass_kg = 0; },
+         "/parameters/vehicle/mass_kg",
+         "out of range",
+         {"mass (kg)", "1 000 000"}},
+        {"line cells",
+         [](Project& p) { p.parameters.lines.cells = 0; },
+         "/parameters/lines/cells",
+         "out of range",
+         {"cells", "0"}},
+        {"charging order",
+         [](Project& p) { p.parameters.charging.taper_soc = 0.1; },
+         "/parameters/charging",
+         "out of order",
+         {"start state of charge <= taper state of charge"}},
+        {"sequences",
+         [](Project& p) { p.study.sequences = 0; },
+         "/study/sequences",
+         "out of range",
+         {"sequences", "100 000 000"}},
+        {"max states", [](Project& p) { p.study.maxStates = 0; }, "/study/max_states", "out of range", {"max states"}},
+        {"threads",
+         [](Project& p) { p.study.threads = 5000; },
+         "/study/threads",
+         "out of range",
+         {"threads", "5000", "1024"}},
+        {"screen", [](Project& p) { p.study.screen = -1; }, "/study/screen", "out of range", {"screen", "-1"}},
+        {"time limit",
+         [](Project& p) { p.study.timeLimit_s = -1; },
+         "/study/time_limit_s",
+         "negative",
+         {"time limit (s)", "-1"}},
+        {"samples",
+         [](Project& p) { p.uncertainty.samples = -1; },
+         "/uncertainty/samples",
+         "out of range",
+         {"Robust front, samples", "-1", "100 000"}},
+        {"spread NaN",
+         [&](Project& p) { p.uncertainty.spreads.ua = nan; },
+         "/uncertainty/spreads/ua",
+         "NaN",
+         {"Robust front, spread of ua", "not a number"}},
+        {"spread negative",
+         [](Project& p) { p.uncertainty.spreads.pump_head = -0.1; },
+         "/uncertainty/spreads/pump_head",
+         "negative",
+         {"pump head", "-0.1"}},
+        {"spread 1 or more",
+         [](Project& p) { p.uncertainty.spreads.mass = 1.5; },
+         "/uncertainty/spreads/mass",
+         "1 or more",
+         {"mass", "1.5"}},
+        {"unknown brush metric",
+         [](Project& p) {
+           p.brushes = {{"valvez", 0, 1}};
+         },
+         "/brushes/0/metric",
+         "unknown",
+         {"valvez", "valves"}},
+        {"second brush",
+         [](Project& p) {
+           p.brushes = {{"valves", 0, 1}, {"valves", 2, 3}};
+         },
+         "/brushes/1/metric",
+         "second",
+         {"valves"}},
+        {"empty brush",
+         [](Project& p) {
+           p.brushes = {{"valves", 3, 1}};
+         },
+         "/brushes/0",
+         "empty",
+         {"min", "max"}},
+        {"objective without terms",
+         [](Project& p) { p.objective = ObjectiveSpec{}; },
+         "/objective/terms",
+         "no terms",
+         {"terms"}},
+        {"unknown objective metric",
+         [](Project& p) {
+           p.objective = ObjectiveSpec{"", {{"energy_kwh", 1, {}}}, {}};
+         },
+         "/objective/terms/0/metric",
+         "not a quantity",
+         {"energy", "did you mean"}},
+        {"second objective term",
+         [](Project& p) {
+           p.objective = ObjectiveSpec{"", {{"energy_kWh", 1, {}}, {"energy_kWh", 2, {}}}, {}};
+         },
+         "/objective/terms/1/metric",
+         "second",
+         {"energy (kWh)"}},
+        {"objective weight",
+         [](Project& p) {
+           p.objective = ObjectiveSpec{"", {{"energy_kWh", -2, {}}}, {}};
+         },
+         "/objective/terms/0/weight",
+         "positive weight",
+         {"Objective, term 1, weight", "-2"}},
+        {"objective reference",
+         [](Project& p) {
+           p.objective = ObjectiveSpec{"", {{"energy_kWh", 1, 0.0}}, {}};
+         },
+         "/objective/terms/0/reference",
+         "not positive",
+         {"reference", "0"}},
+        {"objective scenario",
+         [](Project& p) {
+           p.objective = ObjectiveSpec{"", {{"energy_kWh", 1, {}}}, {"winter-storm"}};
+         },
+         "/objective/scenarios/0",
+         "not in the project",
+         {"winter-storm"}},
+        {"objective scenario twice",
+         [](Project& p) {
+           const std::string s = p.scenarios.back().name;
+           p.objective = ObjectiveSpec{"", {{"energy_kWh", 1, {}}}, {s, s}};
+         },
+         "/objective/scenarios/1",
+         "twice",
+         {"Objective, scenario 2", QString::fromStdString(defaultProject().scenarios.back().name)}},
+    };
+    QStringList failures;
+    for (const BrokenRule& r : rules) {
+      Project p = defaultProject();
+      r.breakIt(p);
+      const std::vector<Diagnostic> found = validateProject(p, "<unsaved project>");
+      const Diagnostic* d = nullptr;
+      for (const Diagnostic& x : found)
+        if ((r.where.empty() || x.where == r.where) && x.message.find(r.messagePart) != std::string::npos) d = &x;
+      if (!d) {
+        failures << QString("%1: no diagnostic at %2 saying \"%3\"")
+                        .arg(r.rule, QString::fromStdString(r.where), QString::fromStdString(r.messagePart));
+        continue;
+      }
+      const QString line = problemLine(p, *d);
+      if (const QString raw = firstRawWord(line); !raw.isEmpty())
+        failures << QString("%1: \"%2\" in: %3").arg(r.rule, raw, line);
+      for (const QString& word : r.mustSay)
+        if (!line.contains(word, Qt::CaseInsensitive))
+          failures << QString("%1: \"%2\" missing from: %3").arg(r.rule, word, line);
+    }
+    for (const QString& f : failures) qWarning().noquote() << f;  // the whole list, QVERIFY2 cuts its message
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
+  }
 
   void diagnosticsAreSaidInTheUsersWords() {
     const Project p = defaultProject();

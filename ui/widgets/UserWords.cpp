@@ -29,9 +29,12 @@ int indexAt(const QStringList& parts, int i) {
 
 // A file key in words: "initial_battery_C" -> "initial battery (°C)".
 QString keyInWords(QString key) {
+  // Compound units first: "_kg_per_s" must not be read as "_s".
   static const std::pair<const char*, const char*> units[] = {
-      {"_C", " (°C)"},    {"_K", " (K)"},       {"_s", " (s)"},     {"_kW", " (kW)"}, {"_W", " (W)"},
-      {"_kWh", " (kWh)"}, {"_Lpm", " (L/min)"}, {"_kPa", " (kPa)"}, {"_kg", " (kg)"}, {"_m", " (m)"}};
+      {"_kg_per_s", " (kg/s)"}, {"_W_per_K", " (W/K)"}, {"_J_per_K", " (J/K)"}, {"_kg_per_m3", " (kg/m³)"},
+      {"_m2", " (m²)"},         {"_Kh", " (K·h)"},      {"_C", " (°C)"},        {"_K", " (K)"},
+      {"_s", " (s)"},           {"_kW", " (kW)"},       {"_W", " (W)"},         {"_kWh", " (kWh)"},
+      {"_Lpm", " (L/min)"},     {"_kPa", " (kPa)"},     {"_kg", " (kg)"},       {"_m", " (m)"}};
   QString unit;
   for (const auto& [suffix, words] : units)
     if (key.endsWith(QLatin1String(suffix))) {
@@ -44,6 +47,8 @@ QString keyInWords(QString key) {
     key.chop(1);
     key = QStringLiteral("initial ") + key;
   }
+  // "start_soc": the state of charge at the start of charging.
+  if (key.endsWith(QLatin1String("_soc"))) key.replace(key.size() - 3, 3, QStringLiteral("state of charge"));
   key.replace(QLatin1Char('_'), QLatin1Char(' '));
   return key + unit;
 }
@@ -83,20 +88,36 @@ QString modePlace(const Project& p, const QStringList& parts) {
     }
     return place;
   }
-  if (parts[2] == QLatin1String("conditions"))
-    return place + tr(", conditions") +
-           (parts.size() > 3 ? QStringLiteral(" (%1)").arg(keyInWords(parts[3])) : QString());
+  if (parts[2] == QLatin1String("conditions")) {
+    if (parts.size() < 4) return place + tr(", conditions");
+    // A band's bound: "/conditions/ambient_C/min".
+    const QString band =
+        parts.size() > 4 ? keyInWords(parts[3]) + QStringLiteral(", ") + parts[4] : keyInWords(parts[3]);
+    return place + tr(", conditions") + QStringLiteral(" (%1)").arg(band);
+  }
   return place + QStringLiteral(", ") + keyInWords(parts[2]);
 }
 
 QString componentPlace(const Project& p, const QStringList& parts) {
   QString place = componentName(p, indexAt(parts, 1));
   if (parts.size() < 3) return place;
-  if (parts[2] == QLatin1String("params") && parts.size() > 3)
-    return place + tr(", parameter %1").arg(keyInWords(parts[3]));
+  if (parts[2] == QLatin1String("params"))
+    return parts.size() > 3 ? place + tr(", parameter %1").arg(keyInWords(parts[3])) : place + tr(", parameters");
   if (parts[2] == QLatin1String("pump"))
     return place + (parts.size() > 3 ? tr(", pump %1").arg(keyInWords(parts[3])) : tr(", pump"));
   return place + QStringLiteral(", ") + keyInWords(parts[2]);
+}
+
+// A word the user chose: a component id or name, a mode or scenario name.
+bool isProjectName(const Project& p, const QString& word) {
+  const std::string w = word.toStdString();
+  for (const Component& c : p.components)
+    if (c.id == w || c.name == w) return true;
+  for (const Mode& m : p.modes)
+    if (m.name == w) return true;
+  for (const Scenario& s : p.scenarios)
+    if (s.name == w) return true;
+  return false;
 }
 
 }  // namespace
@@ -162,6 +183,23 @@ QString placeInUserWords(const Project& project, const std::string& where) {
   }
   if (head == QLatin1String("study"))
     return tr("Study settings") + (parts.size() > 1 ? QStringLiteral(", ") + keyInWords(parts[1]) : QString());
+  if (head == QLatin1String("uncertainty")) {
+    // "/uncertainty/spreads/ua", "/uncertainty/samples": the study settings' robust-front box.
+    if (parts.size() > 2 && parts[1] == QLatin1String("spreads"))
+      return tr("Robust front, spread of %1").arg(keyInWords(parts[2]));
+    return tr("Robust front") + (parts.size() > 1 ? QStringLiteral(", ") + keyInWords(parts[1]) : QString());
+  }
+  if (head == QLatin1String("objective")) {
+    // "/objective/terms/0/weight", "/objective/scenarios/1".
+    QString place = tr("Objective");
+    if (parts.size() > 2 && (parts[1] == QLatin1String("terms") || parts[1] == QLatin1String("scenarios"))) {
+      place += (parts[1] == QLatin1String("terms") ? tr(", term %1") : tr(", scenario %1")).arg(indexAt(parts, 2) + 1);
+      if (parts.size() > 3) place += QStringLiteral(", ") + keyInWords(parts[3]);
+    } else if (parts.size() > 1) {
+      place += QStringLiteral(", ") + keyInWords(parts[1]);
+    }
+    return place;
+  }
   if (head == QLatin1String("brushes"))
     return parts.size() > 1 ? tr("Brushed range %1 of the metrics view").arg(indexAt(parts, 1) + 1)
                             : tr("Brushed ranges of the metrics view");
@@ -200,9 +238,27 @@ QString problemInUserWords(const Project& project, const Diagnostic& d) {
       const QRegularExpressionMatch m = it.next();
       out.replace(m.captured(), keyInWords(m.captured(1)));
     }
+    // Keys the message names without quotes ("make motor_loss_share +
+    // controller_loss_share = 1"), unless the user chose the word as a name.
+    static const QRegularExpression bareKey(QStringLiteral(R"(\b[a-z][a-z0-9]*(_[A-Za-z0-9]+)+\b)"));
+    for (auto m = bareKey.match(out); m.hasMatch(); m = bareKey.match(out, m.capturedStart() + 1)) {
+      if (isProjectName(project, m.captured())) continue;
+      out.replace(m.capturedStart(), m.capturedLength(), keyInWords(m.captured()));
+    }
+    // The validator counts heat transfers from 0 ("also edge 0"), the editors from 1.
+    static const QRegularExpression edge(QStringLiteral(R"(\bedge ([0-9]+)\b)"));
+    for (auto m = edge.match(out); m.hasMatch(); m = edge.match(out, m.capturedStart() + 1))
+      out.replace(m.capturedStart(), m.capturedLength(), tr("heat transfer %1").arg(m.captured(1).toInt() + 1));
+    out.replace(QRegularExpression(QStringLiteral(R"(\bNaN \(not a number\))")), tr("not a number"));
+    out.replace(QRegularExpression(QStringLiteral(R"(\bNaN\b)")), tr("not a number"));
+    out.replace(QRegularExpression(QStringLiteral(R"((?<=[0-9]) degC\b)")), QStringLiteral(" °C"));
     // Numbers in engineers' notation: 10 000 000, not 1e+07.
     static const QRegularExpression exponent(QStringLiteral(R"((?<![\w.])(-?[0-9]+(\.[0-9]+)?[eE][+-]?[0-9]+)\b)"));
     for (auto m = exponent.match(out); m.hasMatch(); m = exponent.match(out, m.capturedStart() + 1))
+      out.replace(m.capturedStart(), m.capturedLength(), numberInWords(m.captured(1).toDouble()));
+    // Whole numbers of five digits or more, apart by thousands: 1 000 000.
+    static const QRegularExpression longInteger(QStringLiteral(R"((?<![\w.,-])(-?[0-9]{5,15})(?![\w.,]))"));
+    for (auto m = longInteger.match(out); m.hasMatch(); m = longInteger.match(out, m.capturedStart() + 1))
       out.replace(m.capturedStart(), m.capturedLength(), numberInWords(m.captured(1).toDouble()));
     // References to documents the user has not read.
     static const QRegularExpression references(QStringLiteral(R"(\s*\(?(Eq\.\s*[0-9]+|docs/[A-Za-z0-9_./#-]+)\)?)"));
