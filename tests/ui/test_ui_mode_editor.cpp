@@ -3,6 +3,7 @@
 // and redo, a click and Delete remove one, and the mode survives saving
 // and reopening. Also the conditions form, the component library and the
 // unsaved-changes prompt.
+#include <QAbstractButton>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGraphicsView>
@@ -12,6 +13,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include "core/model/ProjectFile.h"
 #include "tests/ui/UiTestSupport.h"
@@ -211,6 +213,42 @@ class ModeEditorTest : public QObject {
     });
     QVERIFY(w.maybeSave());  // nothing unsaved: no question
     QCOMPARE(asked, 1);
+  }
+
+  // The real question box: Alt+D on the keyboard discards the edits and the
+  // New command goes on with the default project.
+  void altDDiscardsTheUnsavedChanges() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.show();
+    w.document()->edit("name", [](Project& p) { p.name = "changed"; });
+    QAction* newAction = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text() == QLatin1String("&New")) newAction = a;
+    QVERIFY(newAction);
+    QStringList buttons;
+    bool pressed = false;
+    QTimer poll;
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box || !box->isVisible()) return;
+      poll.stop();
+      for (QAbstractButton* b : box->buttons()) buttons << b->text();
+      box->activateWindow();
+      if (QTest::qWaitForWindowActive(box)) QTest::keyClick(box, Qt::Key_D, Qt::AltModifier);
+      pressed = true;
+      // A shortcut that did nothing leaves the box open: close it as Cancel
+      // so that the test fails instead of waiting.
+      QTimer::singleShot(2000, box, [box] { box->reject(); });
+    });
+    poll.start();
+    newAction->trigger();
+    QVERIFY(pressed);
+    buttons.sort();
+    QCOMPARE(buttons, QStringList({"&Discard", "&Save", "Cancel"}));
+    QVERIFY(!w.document()->isModified());
+    QCOMPARE(w.document()->project().name, defaultProject().name);
   }
 };
 

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
@@ -554,13 +555,22 @@ bool MainWindow::save() {
   return !path.isEmpty() && saveProjectTo(path);
 }
 
+QMessageBox::StandardButton MainWindow::askToSaveChanges() {
+  QMessageBox box(QMessageBox::Question, tr("Unsaved Changes"), tr("The project has unsaved changes. Save them first?"),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  // The style's button texts have no mnemonic (Fusion's "Discard" has none,
+  // and on some styles "Don't Save" would share the S of "Save"): Alt+S
+  // saves, Alt+D discards, Esc cancels.
+  box.button(QMessageBox::Save)->setText(tr("&Save"));
+  box.button(QMessageBox::Discard)->setText(tr("&Discard"));
+  box.setDefaultButton(QMessageBox::Save);
+  box.setEscapeButton(QMessageBox::Cancel);
+  return static_cast<QMessageBox::StandardButton>(box.exec());
+}
+
 bool MainWindow::maybeSave() {
   if (!document_->isModified()) return true;
-  const QMessageBox::StandardButton answer =
-      prompt_
-          ? prompt_()
-          : QMessageBox::question(this, tr("Unsaved Changes"), tr("The project has unsaved changes. Save them first?"),
-                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const QMessageBox::StandardButton answer = prompt_ ? prompt_() : askToSaveChanges();
   if (answer == QMessageBox::Save) return save();
   return answer == QMessageBox::Discard;
 }

@@ -58,6 +58,8 @@ class MainWindow : public QMainWindow {
   void newProject();
   // Asks whether to save unsaved changes; false when the user cancels.
   bool maybeSave();
+  // The unsaved-changes question (Save, Discard, Cancel) as a modal box.
+  QMessageBox::StandardButton askToSaveChanges();
   // Replaces the unsaved-changes question (tests answer it without a dialog).
   void setUnsavedChangesPrompt(std::function<QMessageBox::StandardButton()> prompt) { prompt_ = std::move(prompt); }
   // Error messages as modal boxes (default) or only in the status bar.
