@@ -15,6 +15,9 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMouseEvent>
+#include <QPaintDevice>
+#include <QPaintEngine>
+#include <QPainter>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -37,6 +40,8 @@
 #include "ui/results/DrawingLegend.h"
 #include "ui/results/ExplanationPanel.h"
 #include "ui/results/ExplorePanel.h"
+#include "ui/results/MetricBrushes.h"
+#include "ui/results/ParallelCoordinatesView.h"
 #include "ui/results/ParetoChart.h"
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/study/StudyResults.h"
@@ -89,6 +94,102 @@ void dragOn(QWidget* viewport, QPoint from, QPoint to) {
 // The title bar of a dock (where a drag or a double click takes it).
 QWidget* titleBar(QDockWidget* dock) {
   return dock->titleBarWidget();
+}
+
+// A paint device that draws nothing and keeps every line of text painted on
+// it with the clip it was painted under, in device pixels: a widget that
+// paints its own labels cuts one when a line falls outside its clip (the
+// rectangle drawText was given) or outside the widget.
+class TextRecorder : public QPaintDevice {
+ public:
+  struct Line {
+    QString text;
+    QRectF box;
+    QRectF clip;  // empty when the painter did not clip
+  };
+
+  explicit TextRecorder(const QWidget* like) : like_(like), engine_(this) {}
+  QPaintEngine* paintEngine() const override { return &engine_; }
+  const std::vector<Line>& lines() const { return lines_; }
+
+ protected:
+  int metric(PaintDeviceMetric m) const override {
+    switch (m) {
+      case PdmDevicePixelRatio: return 1;
+      case PdmDevicePixelRatioScaled: return static_cast<int>(devicePixelRatioFScale());
+      // Size, depth and DPI of the widget rendered.
+      case PdmWidth: return like_->width();
+      case PdmHeight: return like_->height();
+      case PdmWidthMM: return like_->widthMM();
+      case PdmHeightMM: return like_->heightMM();
+      case PdmNumColors: return like_->colorCount();
+      case PdmDepth: return like_->depth();
+      case PdmDpiX: return like_->logicalDpiX();
+      case PdmDpiY: return like_->logicalDpiY();
+      case PdmPhysicalDpiX: return like_->physicalDpiX();
+      case PdmPhysicalDpiY: return like_->physicalDpiY();
+    }
+    return 0;
+  }
+
+ private:
+  class Engine : public QPaintEngine {
+   public:
+    explicit Engine(TextRecorder* owner) : QPaintEngine(QPaintEngine::AllFeatures), owner_(owner) {}
+    bool begin(QPaintDevice*) override { return true; }
+    bool end() override { return true; }
+    void updateState(const QPaintEngineState&) override {}
+    void drawPixmap(const QRectF&, const QPixmap&, const QRectF&) override {}
+    void drawPath(const QPainterPath&) override {}
+    void drawPolygon(const QPointF*, int, PolygonDrawMode) override {}
+    void drawTextItem(const QPointF& at, const QTextItem& item) override {
+      const QTransform t = painter()->transform();
+      const QRectF box(at.x(), at.y() - item.ascent(), item.width(), item.ascent() + item.descent());
+      owner_->lines_.push_back({item.text(), t.mapRect(box),
+                                painter()->hasClipping() ? t.mapRect(painter()->clipBoundingRect()) : QRectF()});
+    }
+    Type type() const override { return QPaintEngine::User; }
+
+   private:
+    TextRecorder* owner_;
+  };
+
+  const QWidget* like_;
+  mutable Engine engine_;
+  std::vector<Line> lines_;
+};
+
+// The painted lines of `widget` that its clip or its rectangle cut (1 px of
+// slack for rounding).
+QStringList cutPaintedText(QWidget* widget) {
+  TextRecorder recorder(widget);
+  widget->render(&recorder);
+  QStringList cut;
+  const QRectF inside = QRectF(widget->rect()).adjusted(-1, -1, 1, 1);
+  for (const TextRecorder::Line& l : recorder.lines()) {
+    if (l.text.trimmed().isEmpty()) continue;
+    if (!inside.contains(l.box))
+      cut << QString("\"%1\" at %2,%3 %4x%5 px reaches past the %6x%7 px view")
+                 .arg(l.text)
+                 .arg(l.box.x())
+                 .arg(l.box.y())
+                 .arg(l.box.width())
+                 .arg(l.box.height())
+                 .arg(widget->width())
+                 .arg(widget->height());
+    else if (!l.clip.isEmpty() && !l.clip.adjusted(-1, -1, 1, 1).contains(l.box))
+      cut << QString("\"%1\" at %2,%3 %4x%5 px is cut by its %6x%7 px box at %8,%9")
+                 .arg(l.text)
+                 .arg(l.box.x())
+                 .arg(l.box.y())
+                 .arg(l.box.width())
+                 .arg(l.box.height())
+                 .arg(l.clip.width())
+                 .arg(l.clip.height())
+                 .arg(l.clip.x())
+                 .arg(l.clip.y());
+  }
+  return cut;
 }
 
 }  // namespace
@@ -318,6 +419,28 @@ class WorkspaceTest : public QObject {
     QCOMPARE(loops, static_cast<int>(routing.groups.size()));
     for (const QRect& rect : panel->legend()->entryRects(panel->legend()->width()))
       QVERIFY(panel->legend()->rect().contains(rect));
+  }
+
+  // All Metrics at 1280 x 800 in its default place, with a brushed range
+  // on two axes: every axis title, end value and range text the view paints
+  // lies whole inside its box and inside the view.
+  void noPaintedTextIsCutInAllMetricsAt1280x800() {
+    MainWindow w;
+    open(w);
+    ParallelCoordinatesView* view = w.explore()->view();
+    const int last = static_cast<int>(view->axes().size()) - 1;
+    for (int a : {0, last}) {
+      const auto range = view->axisRange(a);
+      QVERIFY(range);
+      w.brushes()->set(view->axes()[static_cast<std::size_t>(a)], range->first, (range->first + range->second) / 2);
+    }
+    w.workspace()->showPanel(w.explore());
+    QTest::qWait(30);
+    QApplication::processEvents();
+    QVERIFY(view->isVisible());
+    QVERIFY(!view->brushText(last).isEmpty());
+    const QStringList cut = cutPaintedText(view);
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join('\n')));
   }
 
   // Every panel in front in turn at 1280 x 800: no label or button is

@@ -35,7 +35,11 @@ ExplorePanel::ExplorePanel(StudyResults* results, MetricBrushes* brushes, Archit
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(bar);
   // Fourteen axes need about a thousand pixels: narrower, the view scrolls
-  // sideways rather than crush the titles.
+  // sideways rather than crush the titles. A resizable scroll area would
+  // squeeze the view down to its minimum width, where titles of six lines
+  // ("weighted pack heat exchange [kWh], no better direction") lose their
+  // first line; the view's size hint is the width it reads at.
+  view_->setMinimumWidth(view_->sizeHint().width());
   auto* scroll = new QScrollArea;
   scroll->setWidget(view_);
   scroll->setWidgetResizable(true);
