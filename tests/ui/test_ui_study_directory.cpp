@@ -12,6 +12,8 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QProcess>
+#include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTableView>
@@ -20,12 +22,15 @@
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <functional>
 
 #include "core/model/ArchitectureFile.h"
 #include "core/model/ProjectFile.h"
+#include "core/study/StudyDirectoryReader.h"
 #include "tests/ui/UiTestSupport.h"
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
+#include "ui/main/StudyDirectoryLoad.h"
 #include "ui/results/ArchitectureComparison.h"
 #include "ui/results/ArchitectureScene.h"
 #include "ui/results/ArchitectureTablePanel.h"
@@ -67,6 +72,40 @@ bool copyDirectory(const QString& from, const QString& to) {
     const QString target = QDir(to).filePath(e.fileName());
     if (e.isDir() ? !copyDirectory(e.filePath(), target) : !QFile::copy(e.filePath(), target)) return false;
   }
+  return true;
+}
+
+// The values the bar of the window's progress dialog takes while `action`
+// runs, and its maximum at the last of them.
+struct BarSteps {
+  QVector<int> values;
+  int maximum = -1;
+};
+
+BarSteps watchProgress(QWidget* window, const std::function<void()>& action) {
+  BarSteps steps;
+  QTimer poll;
+  poll.setInterval(1);
+  QObject::connect(&poll, &QTimer::timeout, window, [&] {
+    auto* dialog = window->findChild<QProgressDialog*>();
+    auto* bar = dialog ? dialog->findChild<QProgressBar*>() : nullptr;
+    if (!bar) return;
+    poll.stop();
+    QObject::connect(bar, &QProgressBar::valueChanged, window, [&steps, bar](int value) {
+      // reset() at the end puts the bar below its minimum: not a step.
+      if (value < bar->minimum()) return;
+      steps.values << value;
+      steps.maximum = bar->maximum();
+    });
+  });
+  poll.start();
+  action();
+  return steps;
+}
+
+bool increasing(const QVector<int>& values) {
+  for (qsizetype i = 1; i < values.size(); ++i)
+    if (values[i] < values[i - 1]) return false;
   return true;
 }
 
@@ -221,6 +260,52 @@ class StudyDirectoryTest : public QObject {
     QFile h(html);
     QVERIFY(h.open(QIODevice::ReadOnly));
     QVERIFY(h.readAll().contains(QByteArray::fromStdString(id)));
+  }
+
+  // Opening counts the results files as one step and each time series as
+  // one, up to the total, and reads what readStudyDirectory reads; the
+  // window's dialog follows the count to 100 %, as it does writing a PDF.
+  void openingAndExportReportTheirProgressUpTo100Percent() {
+    std::vector<std::pair<std::int64_t, std::int64_t>> reports;
+    const LoadedStudy loaded = loadStudyDirectory(
+        studyDir_.toStdString(), 2, [&](std::int64_t done, std::int64_t total) { reports.emplace_back(done, total); });
+    std::int64_t runs = 0;
+    for (const ArchitectureResult& r : loaded.study.architectures)
+      runs += static_cast<std::int64_t>(r.scenarios.size());
+    QVERIFY(runs >= 4);
+    QCOMPARE(static_cast<std::int64_t>(reports.size()), runs + 1);
+    for (std::size_t i = 0; i < reports.size(); ++i)
+      QCOMPARE(reports[i], std::make_pair(static_cast<std::int64_t>(i) + 1, runs + 1));
+    const LoadedStudy whole = readStudyDirectory(studyDir_.toStdString());
+    QCOMPARE(loaded.study.architectures.size(), whole.study.architectures.size());
+    int series = 0;
+    for (std::size_t a = 0; a < whole.study.architectures.size(); ++a)
+      for (std::size_t s = 0; s < whole.study.architectures[a].scenarios.size(); ++s) {
+        const TimeSeries& expected = whole.study.architectures[a].scenarios[s].series;
+        QVERIFY(loaded.study.architectures[a].scenarios[s].series.rows == expected.rows);
+        series += expected.rows.empty() ? 0 : 1;
+      }
+    QVERIFY(series >= 4);
+
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    bool opened = false;
+    const BarSteps reading = watchProgress(&w, [&] { opened = w.openStudyResults(studyDir_); });
+    QVERIFY(opened);
+    QCOMPARE(reading.maximum, static_cast<int>(runs + 1));
+    QVERIFY(!reading.values.isEmpty());
+    QCOMPARE(reading.values.last(), reading.maximum);
+    QVERIFY2(increasing(reading.values), qPrintable(QString("%1").arg(reading.values.size())));
+
+    QTemporaryDir out;
+    bool written = false;
+    const BarSteps writing = watchProgress(&w, [&] { written = w.exportReport(out.filePath("report.pdf")); });
+    QVERIFY(written);
+    QVERIFY(writing.maximum > 10);  // the document, its blocks and the file
+    QCOMPARE(writing.values.last(), writing.maximum);
+    QVERIFY(increasing(writing.values));
   }
 
   void anIncompleteDirectoryIsRefusedWithAMessage() {

@@ -35,6 +35,7 @@
 #include "ui/main/RecentFiles.h"
 #include "ui/main/ReportExport.h"
 #include "ui/main/ResultsWorkspace.h"
+#include "ui/main/StudyDirectoryLoad.h"
 #include "ui/modes/ModeEditor.h"
 #include "ui/results/ArchitectureFileExport.h"
 #include "ui/results/ArchitectureTableModel.h"
@@ -681,13 +682,14 @@ bool MainWindow::openStudyResults(const QString& dir) {
   LoadedStudy loaded;
   {
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    StudyDirectoryOptions options;
-    options.threads = std::max(1, QThread::idealThreadCount());
+    const int threads = std::max(1, QThread::idealThreadCount());
     // Reading the time series takes seconds: on a thread of its own, so
-    // that the window keeps painting and says what it is doing.
+    // that the window keeps painting and says how far it is (one step a
+    // time-series file).
     try {
-      runInBackground(this, tr("Reading the study in %1…").arg(dir),
-                      [&] { loaded = readStudyDirectory(dir.toStdString(), options); });
+      runInBackground(this, tr("Reading the study in %1…").arg(dir), [&](const TaskProgress& progress) {
+        loaded = loadStudyDirectory(dir.toStdString(), threads, progress);
+      });
     } catch (const InputError& e) {
       QApplication::restoreOverrideCursor();
       showError(tr("Open Study Results"), QString::fromStdString(formatDiagnostics(e.diagnostics())));
@@ -795,7 +797,7 @@ bool MainWindow::exportReport(const QString& path) {
   bool written = false;
   // A PDF of a full study takes seconds to write: off the GUI thread.
   runInBackground(this, tr("Writing the report to %1…").arg(path),
-                  [&] { written = writeReport(*results_, path, &error); });
+                  [&](const TaskProgress& progress) { written = writeReport(*results_, path, &error, progress); });
   if (!written) {
     showError(tr("Export Report"), error);
     return false;

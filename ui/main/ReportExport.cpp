@@ -14,7 +14,7 @@
 
 namespace tmsarch::ui {
 
-bool writeReport(const StudyResults& results, const QString& path, QString* error) {
+bool writeReport(const StudyResults& results, const QString& path, QString* error, const TaskProgress& progress) {
   const StudyResult* study = results.finalResult();
   if (!study) {
     *error = QObject::tr("The study has not finished.");
@@ -25,11 +25,18 @@ bool writeReport(const StudyResults& results, const QString& path, QString* erro
   options.generatedAt = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
   try {
     const ReportDocument doc = buildStudyReport(results.project(), *study, options);
+    auto report = [&](std::int64_t done, std::int64_t total) {
+      if (progress) progress(done, total);
+    };
     if (path.endsWith(QLatin1String(".html"), Qt::CaseInsensitive) ||
-        path.endsWith(QLatin1String(".htm"), Qt::CaseInsensitive))
+        path.endsWith(QLatin1String(".htm"), Qt::CaseInsensitive)) {
+      report(1, 2);
       writeFileAtomically(path.toStdString(), renderHtmlReport(doc));
-    else
-      renderPdfReport(doc, path.toStdString());
+      report(2, 2);
+    } else {
+      // The PDF's steps after the document's one.
+      renderPdfReport(doc, path.toStdString(), [&](const ProgressReport& r) { report(1 + r.done, 1 + r.total); });
+    }
   } catch (const InputError& e) {
     *error = QString::fromStdString(formatDiagnostics(e.diagnostics()));
     return false;

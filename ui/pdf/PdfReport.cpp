@@ -52,9 +52,17 @@ void checkComplete(const std::string& temporary, const std::string& path) {
 
 }  // namespace
 
-PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path) {
+PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path, const ProgressCallback& progress) {
   const std::string temporary = path + ".tmp";
   PdfReportInfo info;
+  // One step per block (figures take most of the time) and one for moving
+  // the finished file into place.
+  std::int64_t total = 1, done = 0;
+  for (const ReportSection& section : doc.sections) total += static_cast<std::int64_t>(section.blocks.size());
+  auto step = [&](const std::string& detail) {
+    ++done;
+    if (progress) progress({"report", done, total, detail});
+  };
   {
     QPdfWriter writer(q(temporary));
     writer.setPageSize(QPageSize(QPageSize::A4));
@@ -79,6 +87,7 @@ PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path
           case ReportBlock::Kind::Table: layout.table(b.table); break;
           case ReportBlock::Kind::Figure: layout.figure(b.figure); break;
         }
+        step(section.title);
       }
     }
     layout.finish();
@@ -92,6 +101,7 @@ PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path
     std::filesystem::remove(temporary, ec);
     cannotWrite(path, "the finished file could not be moved into place");
   }
+  step(path);
   return info;
 }
 

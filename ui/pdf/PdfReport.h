@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/Progress.h"
 #include "core/report/ReportDocument.h"
 
 namespace tmsarch {
@@ -16,7 +17,10 @@ struct PdfReportInfo {
 // repeat their header after a page break, figures are drawn from their SVG.
 // Written to a temporary file and renamed over `path`. Needs a
 // QGuiApplication (GuiApplication.h). Throws InputError naming the file
-// when it cannot be written.
-PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path);
+// when it cannot be written. `progress` (stage "report") hears of every
+// block drawn: done of total blocks, the section's title as detail; the last
+// report, total of total, comes once the file is in place.
+PdfReportInfo renderPdfReport(const ReportDocument& doc, const std::string& path,
+                              const ProgressCallback& progress = {});
 
 }  // namespace tmsarch

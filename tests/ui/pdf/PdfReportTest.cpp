@@ -204,6 +204,34 @@ TEST(PdfFigure, SplitsTheTextOutOfAnSvgWithItsPlaceAndStyle) {
   EXPECT_NEAR(turned.y(), 10, 1e-9);
 }
 
+// Every block drawn is one step, the file moved into place the last: the
+// count rises one at a time to its total.
+TEST(PdfReport, ProgressCountsEveryBlockUpToTheFinishedFile) {
+  ensureGuiApplication();
+  const Project& p = defaultProject();
+  StudyReportOptions options;
+  options.drawArchitecture = drawing;
+  const ReportDocument doc = buildStudyReport(p, testing::syntheticStudy(p), options);
+  std::int64_t blocks = 0;
+  for (const ReportSection& s : doc.sections) blocks += static_cast<std::int64_t>(s.blocks.size());
+  const auto path = std::filesystem::temp_directory_path() / "tmsarch-report-progress.pdf";
+  std::vector<ProgressReport> reports;
+  bool fileThereAtTheEnd = false;
+  renderPdfReport(doc, path.string(), [&](const ProgressReport& r) {
+    reports.push_back(r);
+    if (r.done == r.total) fileThereAtTheEnd = std::filesystem::exists(path);
+  });
+  ASSERT_EQ(static_cast<std::int64_t>(reports.size()), blocks + 1);
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    EXPECT_EQ(reports[i].stage, "report");
+    EXPECT_EQ(reports[i].done, static_cast<std::int64_t>(i) + 1);
+    EXPECT_EQ(reports[i].total, blocks + 1);
+  }
+  EXPECT_EQ(reports.front().detail, doc.sections.front().title);
+  EXPECT_TRUE(fileThereAtTheEnd);
+  std::filesystem::remove(path);
+}
+
 TEST(PdfReport, UnwritablePathIsAnInputErrorNamingIt) {
   ensureGuiApplication();
   ReportDocument doc;
