@@ -249,20 +249,30 @@ class WorkspaceTest : public QObject {
       QVERIFY(dock->features() & QDockWidget::DockWidgetFloatable);
       QVERIFY(ws->maximiseButton(panel));
     }
-    // At 1280 x 800 the table, the drawing, the chart and the time series are
-    // all in view, each with room.
-    for (QWidget* panel : std::initializer_list<QWidget*>{w.architectureTable(), w.architectureView(), w.paretoChart(),
-                                                          w.timeSeries()}) {
+    // At 1280 x 800 the table, the drawing and the chart are all in view,
+    // each with room; the time series is a tab beside the chart.
+    for (QWidget* panel :
+         std::initializer_list<QWidget*>{w.architectureTable(), w.architectureView(), w.paretoChart()}) {
       QVERIFY2(ws->isPanelInFront(panel), panel->metaObject()->className());
       QDockWidget* dock = ws->dockOf(panel);
       QVERIFY2(dock->height() >= 230 && dock->width() >= 500,
                qPrintable(QString("%1: %2 x %3").arg(dock->objectName()).arg(dock->width()).arg(dock->height())));
     }
+    QVERIFY(ws->tabifiedDockWidgets(ws->dockOf(w.paretoChart())).contains(ws->dockOf(w.timeSeries())));
     // The table shows many rows.
     QTableView* table = w.architectureTable()->table();
     QVERIFY2(table->viewport()->height() / table->verticalHeader()->defaultSectionSize() >= 8,
              qPrintable(QString::number(table->viewport()->height())));
-    QVERIFY(w.architectureView()->view()->height() >= 200);
+    // The drawing has the right column's height: a canvas of 25 valves and
+    // 15 crossings reads at 360 px and up (under the time series it was 150).
+    QVERIFY2(w.architectureView()->view()->height() >= 360,
+             qPrintable(QString::number(w.architectureView()->view()->height())));
+    // In front, the time series has the chart's room.
+    ws->showPanel(w.timeSeries());
+    QApplication::processEvents();
+    QDockWidget* series = ws->dockOf(w.timeSeries());
+    QVERIFY2(series->height() >= 300 && series->width() >= 500,
+             qPrintable(QString("%1 x %2").arg(series->width()).arg(series->height())));
   }
 
   void aPanelIsMaximisedAndRestoredWithTheMouse() {
@@ -323,7 +333,7 @@ class WorkspaceTest : public QObject {
     QVERIFY(ws->dockOf(again.discovery())->isHidden());
     const QDockWidget* series = ws->dockOf(again.timeSeries());
     const QDockWidget* table = ws->dockOf(again.architectureTable());
-    const QDockWidget* pareto = ws->dockOf(again.paretoChart());
+    QDockWidget* pareto = ws->dockOf(again.paretoChart());
     QVERIFY2(std::abs(series->x() - table->x()) < 5 && series->y() > table->y(),
              qPrintable(QString("series at %1,%2, table at %3,%4")
                             .arg(series->x())
@@ -340,7 +350,8 @@ class WorkspaceTest : public QObject {
     QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->actionGeometry(again.resetLayoutAction()).center());
     QTRY_VERIFY(!ws->dockOf(again.discovery())->isHidden());
     QVERIFY(ws->tabifiedDockWidgets(ws->dockOf(again.discovery())).contains(ws->dockOf(again.architectureView())));
-    QVERIFY(ws->dockOf(again.timeSeries())->x() > pareto->x() + 100);
+    // Back in its place at 1280 x 800: a tab beside the Pareto chart.
+    QVERIFY(ws->tabifiedDockWidgets(pareto).contains(ws->dockOf(again.timeSeries())));
   }
 
   void theComparedDrawingsTakeHalfThePanelEachAndZoomTogether() {

@@ -164,15 +164,19 @@ void ResultsWorkspace::arrange(bool wide) {
   }
   // Left column: the table over the charts (Pareto, all metrics, the
   // explanation in tabs); then the drawing (with the comparison and the
-  // discovery curve in tabs) and the time series, under the drawing on a
-  // 1280-pixel screen, in a column of its own on a wide one.
+  // discovery curve in tabs) and the time series, in a column of its own on
+  // a wide screen. On a 1280-pixel one the drawing takes the whole right
+  // column and the time series is a tab beside the charts: under the
+  // drawing it left the drawing's canvas 150 px of an 800-pixel screen (the
+  // panel spends some 190 px on its mode row, legend and valve schedule)
+  // and its own two charts 100 px each.
   addDockWidget(Qt::LeftDockWidgetArea, table);
   splitDockWidget(table, drawing, Qt::Horizontal);
   if (wide) splitDockWidget(drawing, series, Qt::Horizontal);
   splitDockWidget(table, pareto, Qt::Vertical);
-  if (!wide) splitDockWidget(drawing, series, Qt::Vertical);
   tabifyDockWidget(pareto, metrics);
   tabifyDockWidget(metrics, explanation);
+  if (!wide) tabifyDockWidget(explanation, series);
   tabifyDockWidget(drawing, comparison);
   tabifyDockWidget(comparison, discovery);
   for (QDockWidget* d : docks_) d->show();
@@ -193,7 +197,6 @@ void ResultsWorkspace::applyDefaultSizes() {
                 Qt::Horizontal);
   } else {
     resizeDocks({dock("table"), dock("drawing")}, {w * 48 / 100, w * 52 / 100}, Qt::Horizontal);
-    resizeDocks({dock("drawing"), dock("timeseries")}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);
   }
   resizeDocks({dock("table"), dock("pareto")}, {h * 42 / 100, h * 58 / 100}, Qt::Vertical);
 }
