@@ -23,6 +23,7 @@
 #include "tests/ui/UiTestSupport.h"
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
+#include "ui/main/ResultsWorkspace.h"
 #include "ui/results/ArchitectureScene.h"
 #include "ui/results/ArchitectureTableModel.h"
 #include "ui/results/ArchitectureTablePanel.h"
@@ -318,6 +319,8 @@ class StudyTest : public QObject {
     QVERIFY(series->modeBandCount() >= 1);
     const QSize size = w.size();
     w.resize(1280, 800);
+    // At 1280 x 800 the time series is a tab beside the Pareto chart.
+    w.workspace()->showPanel(series);
     QTest::qWait(50);
     series->plot()->replot();
     QVERIFY2(series->plot()->legend->rowCount() == 1, qPrintable(QString("%1 rows of %2 columns in %3 px")

@@ -196,7 +196,9 @@ void ResultsWorkspace::applyDefaultSizes() {
     resizeDocks({dock("table"), dock("drawing"), dock("timeseries")}, {w * 36 / 100, w * 36 / 100, w * 28 / 100},
                 Qt::Horizontal);
   } else {
-    resizeDocks({dock("table"), dock("drawing")}, {w * 48 / 100, w * 52 / 100}, Qt::Horizontal);
+    // The left column holds the time series too: at 52 % its legend stays
+    // on one row; the drawing's height, not its width, bounds its canvas.
+    resizeDocks({dock("table"), dock("drawing")}, {w * 52 / 100, w * 48 / 100}, Qt::Horizontal);
   }
   resizeDocks({dock("table"), dock("pareto")}, {h * 42 / 100, h * 58 / 100}, Qt::Vertical);
 }
