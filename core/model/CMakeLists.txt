@@ -18,6 +18,7 @@ add_library(tmsarch_model STATIC
   Scenario.h
   SimulationParameters.h
   StudySettings.h StudySettings.cpp
+  TuningSettings.h TuningSettings.cpp
   Uncertainty.h
   Architecture.h
   ArchitectureFile.h ArchitectureFile.cpp

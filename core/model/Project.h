@@ -11,6 +11,7 @@
 #include "core/model/Scenario.h"
 #include "core/model/SimulationParameters.h"
 #include "core/model/StudySettings.h"
+#include "core/model/TuningSettings.h"
 #include "core/model/Uncertainty.h"
 
 namespace tmsarch {
@@ -31,6 +32,7 @@ struct Project {
   SimulationParameters parameters;
   StudySettings study;
   UncertaintySettings uncertainty;  // the robust front (docs/method.md#robust-front)
+  TuningSettings tuning;            // the inner loop that tunes each candidate's control (docs/method.md#tuning)
   // What the architectures are ranked by (docs/method.md#objective). Unset:
   // the file states none (written before objectives were saved); the study
   // then uses the paper's Eq. 9 and says so (objectiveOf, objectiveNote).

@@ -332,6 +332,50 @@ void readUncertainty(JsonReader& r, const nlohmann::json& root, Project& p) {
     readFields(r, *o, ptr + "/spreads", kSpreadFields, u.spreads);
 }
 
+void readTunable(JsonReader& r, const nlohmann::json& v, const std::string& ptr, TunableQuantity& q) {
+  r.checkKeys(v, ptr, std::vector<std::string>(std::begin(kTunableKeys), std::end(kTunableKeys)));
+  q.kind = readEnum(r, v, ptr, "quantity", kTunableKinds, TunableKind::PumpHead);
+  if (q.kind == TunableKind::PumpHead) {
+    if (auto m = readInt(r, v, ptr, "mode", true)) q.mode = *m;
+    q.pump = r.string(v, ptr, "pump", true).value_or("");
+  } else if (v.contains("mode") || v.contains("pump")) {
+    r.error(ptr + "/" + (v.contains("mode") ? "mode" : "pump"),
+            std::string("a ") + std::string(tunableKindName(q.kind)) + " setpoint holds in every mode",
+            "remove \"mode\" and \"pump\"; they belong to a \"pump_head\" quantity");
+  }
+  if (auto lo = readNumber(r, v, ptr, "lower", true)) q.lower = *lo;
+  if (auto hi = readNumber(r, v, ptr, "upper", true)) q.upper = *hi;
+  q.nominal = readNumber(r, v, ptr, "nominal", false);
+}
+
+void readTuning(JsonReader& r, const nlohmann::json& root, Project& p) {
+  const auto* tj = r.object(root, "", "tuning", false);
+  if (!tj) return;
+  const std::string ptr = "/tuning";
+  auto& t = p.tuning;
+  r.checkKeys(*tj, ptr, std::vector<std::string>(std::begin(kTuningKeys), std::end(kTuningKeys)));
+  if (auto v = r.boolean(*tj, ptr, "enabled", false)) t.enabled = *v;
+  if (auto v = readInt(r, *tj, ptr, "budget", false)) t.budget = *v;
+  if (auto v = readInt(r, *tj, ptr, "ranks_beyond_front", false)) t.ranksBeyondFront = *v;
+  const auto* arr = r.array(*tj, ptr, "quantities", false);
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const auto& v = (*arr)[i];
+    const std::string qp = ptr + "/quantities/" + std::to_string(i);
+    TunableQuantity q;
+    if (!v.is_object()) {
+      r.error(
+          qp,
+          "expected an object {\"quantity\": ..., \"lower\": ..., \"upper\": ...}, not " + std::string(v.type_name()),
+          "give each tunable quantity as an object, e.g. {\"quantity\": \"pump_head\", \"mode\": 1, \"pump\": "
+          "\"LCC\", \"lower\": 0.25, \"upper\": 1}");
+    } else {
+      readTunable(r, v, qp, q);
+    }
+    t.quantities.push_back(std::move(q));
+  }
+}
+
 void readBrushes(JsonReader& r, const nlohmann::json& root, Project& p) {
   const auto* arr = r.array(root, "", "brushes", false);
   if (!arr) return;
@@ -383,7 +427,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   }
   r.checkKeys(root, "",
               {"format", "schema_version", "name", "description", "components", "pump_priority", "modes", "scenarios",
-               "parameters", "study", "uncertainty", "brushes", "objective"});
+               "parameters", "study", "uncertainty", "tuning", "brushes", "objective"});
   auto format = r.string(root, "", "format", true);
   if (format && *format != kFormat) {
     r.error("/format", "not a tmsarch project (format \"" + JsonReader::printable(*format) + "\")",
@@ -406,6 +450,7 @@ void readProject(JsonReader& r, const nlohmann::json& root, Project& p) {
   readParameters(r, root, p);
   readStudy(r, root, p);
   readUncertainty(r, root, p);
+  readTuning(r, root, p);
   readBrushes(r, root, p);
   readObjectiveSection(r, root, p);
 }

@@ -12,6 +12,7 @@
 #include "core/model/Scenario.h"
 #include "core/model/SimulationParameters.h"
 #include "core/model/StudySettings.h"
+#include "core/model/TuningSettings.h"
 #include "core/model/Uncertainty.h"
 
 namespace tmsarch::schema {
@@ -37,6 +38,11 @@ inline constexpr EnumName kScenarioKinds[] = {{int(Scenario::Kind::Fixed), "fixe
                                               {int(Scenario::Kind::Dynamic), "dynamic"}};
 inline constexpr EnumName kPolicies[] = {
     {int(BranchPolicy::First), "first"}, {int(BranchPolicy::Random), "random"}, {int(BranchPolicy::All), "all"}};
+
+// Tunable quantities of the "tuning" section (docs/method.md#tuning).
+inline constexpr EnumName kTunableKinds[] = {{int(TunableKind::PumpHead), "pump_head"},
+                                             {int(TunableKind::BatteryHeatSupply), "battery_heat_supply_C"},
+                                             {int(TunableKind::BatteryCoolSupply), "battery_cool_supply_C"}};
 
 template <std::size_t N>
 const char* nameOf(const EnumName (&table)[N], int value) {
@@ -157,6 +163,16 @@ inline constexpr Field<ParameterSpreads> kSpreadFields[] = {
     {"heat_pump_efficiency", &ParameterSpreads::heat_pump_efficiency, 0, 1},
 };
 inline constexpr int kMaxUncertaintySamples = 100000;
+
+// The "tuning" section (docs/method.md#tuning). A pump's head fraction is
+// (speed / rated speed)^2 by the affinity laws: at most 1, the rated curve;
+// below 0.1 (a third of the speed) the laws are no model of a real pump.
+inline constexpr const char* kTuningKeys[] = {"enabled", "budget", "ranks_beyond_front", "quantities"};
+inline constexpr const char* kTunableKeys[] = {"quantity", "mode", "pump", "lower", "upper", "nominal"};
+inline constexpr double kMinPumpHeadFraction = 0.1;
+inline constexpr double kMaxPumpHeadFraction = 1.0;
+inline constexpr int kMaxTuningBudget = 1000;
+inline constexpr int kMaxTuningRanks = 1000;
 
 // Mode condition bands (degC).
 inline constexpr double kBandMin_C = -273.15;

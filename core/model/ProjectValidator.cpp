@@ -85,6 +85,7 @@ std::vector<Diagnostic> ProjectValidator::run() {
   checkParameters();
   checkStudy();
   checkUncertainty();
+  checkTuning();
   checkBrushes();
   checkObjective();
   return std::move(out_);
@@ -540,6 +541,89 @@ void ProjectValidator::checkUncertainty() {
       report(p, q + " = " + num(v) + " is negative", fix);
     else if (v >= 1)
       report(p, q + " = " + num(v) + " is 1 or more, so a parameter could reach zero", fix);
+  }
+}
+
+// The inner loop's quantities (docs/method.md#tuning): each names something
+// the study runs with, within bounds the optimiser can search.
+void ProjectValidator::checkTuning() {
+  const TuningSettings& t = project_.tuning;
+  const std::string ptr = "/tuning";
+  if (t.budget < 1 || t.budget > kMaxTuningBudget)
+    report(ptr + "/budget", "\"budget\" = " + std::to_string(t.budget) + " is out of range",
+           "allow between 1 and " + std::to_string(kMaxTuningBudget) +
+               " evaluations of the objective per architecture (the nominal one included)");
+  if (t.ranksBeyondFront < 0 || t.ranksBeyondFront > kMaxTuningRanks)
+    report(ptr + "/ranks_beyond_front",
+           "\"ranks_beyond_front\" = " + std::to_string(t.ranksBeyondFront) + " is out of range",
+           "tune the front and 0 to " + std::to_string(kMaxTuningRanks) + " ranks after it");
+  if (t.enabled && t.quantities.empty())
+    report(ptr + "/quantities", "tuning is enabled but no quantity is declared",
+           "declare at least one quantity, e.g. {\"quantity\": \"pump_head\", \"mode\": 1, \"pump\": \"LCC\", "
+           "\"lower\": 0.25, \"upper\": 1}, or set \"enabled\": false");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < t.quantities.size(); ++i) {
+    const TunableQuantity& q = t.quantities[i];
+    const std::string qp = ptr + "/quantities/" + std::to_string(i);
+    const std::string label = tunableLabel(q);
+    if (!seen.insert(label).second)
+      report(qp, "\"" + JsonReader::printable(label) + "\" is declared twice", "keep one of the two entries");
+    if (q.kind == TunableKind::PumpHead) {
+      const int modeIndex = project_.modeIndex(q.mode);
+      const int pump = project_.componentIndex(q.pump);
+      // A project without modes is reported at /modes, once.
+      if (modeIndex < 0 && !project_.modes.empty()) {
+        std::string modes;
+        for (const Mode& m : project_.modes) modes += (modes.empty() ? "" : ", ") + std::to_string(m.number);
+        report(qp + "/mode", "mode " + std::to_string(q.mode) + " does not exist", "use one of the modes " + modes);
+      }
+      if (pump < 0 || !project_.components[pump].pump) {
+        std::vector<std::string> pumped;
+        std::string list;
+        for (const Component& c : project_.components)
+          if (c.pump) {
+            pumped.push_back(c.id);
+            list += (list.empty() ? "" : ", ") + c.id;
+          }
+        const std::string guess = JsonReader::closestMatch(q.pump, pumped);
+        report(qp + "/pump",
+               "\"" + JsonReader::printable(q.pump) + "\" is not " + (pump < 0 ? "a component" : "a pumped component"),
+               (guess.empty() ? "" : "did you mean \"" + guess + "\"? ") + "use one of the pumped components " + list);
+      } else if (modeIndex >= 0 && edgesUsable(static_cast<std::size_t>(modeIndex))) {
+        // Only a group's driving pump runs in a mode; any other is an open
+        // bypass whose head nothing uses.
+        std::vector<Diagnostic> ignored;
+        const ModeAnalysis analysis = analyzeMode(project_, modeIndex, &ignored, file_);
+        std::string drivers;
+        bool drives = false;
+        for (const Group& g : analysis.groups)
+          if (g.drivingPump >= 0) {
+            drives = drives || g.drivingPump == pump;
+            drivers += (drivers.empty() ? "" : ", ") + project_.components[g.drivingPump].id;
+          }
+        // A mode whose groups are broken is reported there, once.
+        if (!drives && ignored.empty())
+          report(qp + "/pump", q.pump + " drives no group in mode " + std::to_string(q.mode),
+                 "name a pump that runs in this mode: " + (drivers.empty() ? std::string("none runs") : drivers));
+      }
+    }
+    const double lo = q.kind == TunableKind::PumpHead ? kMinPumpHeadFraction : -50;
+    const double hi = q.kind == TunableKind::PumpHead ? kMaxPumpHeadFraction : 120;
+    const char* why = q.kind == TunableKind::PumpHead
+                          ? "a fraction of the rated head; 1 is the pump at its rated speed (docs/method.md#tuning)"
+                          : "the range of the control parameter (degC)";
+    checkRange(qp, "lower", q.lower, lo, hi, why);
+    checkRange(qp, "upper", q.upper, lo, hi, why);
+    if (std::isfinite(q.lower) && std::isfinite(q.upper) && !(q.lower < q.upper))
+      report(qp + "/upper", "\"upper\" = " + num(q.upper) + " is not above \"lower\" = " + num(q.lower),
+             "give an interval to search: a quantity held fixed is not tuned (remove it instead)");
+    const double start = nominalValue(project_, q);
+    const std::string where = q.nominal ? qp + "/nominal" : qp;
+    if (std::isfinite(q.lower) && std::isfinite(q.upper) && q.lower < q.upper && (start < q.lower || start > q.upper))
+      report(where,
+             std::string(q.nominal ? "the nominal " : "the value the nominal study runs with, ") + num(start) +
+                 ", is outside [" + num(q.lower) + ", " + num(q.upper) + "]",
+             "widen the bounds to include it" + std::string(q.nominal ? ", or move \"nominal\" inside them" : ""));
   }
 }
 

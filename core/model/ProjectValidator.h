@@ -41,6 +41,7 @@ class ProjectValidator {
   void checkParameters();
   void checkStudy();
   void checkUncertainty();
+  void checkTuning();
   void checkBrushes();
   void checkObjective();
 

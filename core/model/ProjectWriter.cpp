@@ -127,6 +127,28 @@ ojson writeUncertainty(const UncertaintySettings& u) {
   return o;
 }
 
+ojson writeTuning(const TuningSettings& t) {
+  ojson o = ojson::object();
+  o["enabled"] = t.enabled;
+  o["budget"] = t.budget;
+  o["ranks_beyond_front"] = t.ranksBeyondFront;
+  ojson quantities = ojson::array();
+  for (const TunableQuantity& q : t.quantities) {
+    ojson j = ojson::object();
+    j["quantity"] = std::string(tunableKindName(q.kind));
+    if (q.kind == TunableKind::PumpHead) {
+      j["mode"] = q.mode;
+      j["pump"] = q.pump;
+    }
+    j["lower"] = q.lower;
+    j["upper"] = q.upper;
+    if (q.nominal) j["nominal"] = *q.nominal;
+    quantities.push_back(j);
+  }
+  o["quantities"] = quantities;
+  return o;
+}
+
 }  // namespace
 
 std::string serializeProject(const Project& p) {
@@ -150,6 +172,9 @@ std::string serializeProject(const Project& p) {
   // Written only when it differs from the defaults, so that a project
   // without a robust front reads and writes as it did before the section.
   if (p.uncertainty != UncertaintySettings{}) o["uncertainty"] = writeUncertainty(p.uncertainty);
+  // Written only when it differs from the defaults, so that a project that
+  // tunes nothing reads and writes as it did before the section.
+  if (p.tuning != TuningSettings{}) o["tuning"] = writeTuning(p.tuning);
   // Written only when there are any, so that a project never brushed reads
   // and writes as it did before brushes were saved.
   if (!p.brushes.empty()) {

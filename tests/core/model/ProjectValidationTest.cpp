@@ -532,6 +532,7 @@ TEST(ProjectValidation, ManyModesStayLinearInProblems) {
   Project p = defaultProject();
   p.scenarios.clear();
   const int lcc = p.componentIndex("LCC"), cab = p.componentIndex("CAB"), bat = p.componentIndex("BAT");
+  p.tuning = {};  // its pumps drive the default modes' groups, not these
   p.modes.assign(3000, Mode(p.modes[0]));
   for (std::size_t m = 0; m < p.modes.size(); ++m) {
     p.modes[m].number = int(m) + 1;

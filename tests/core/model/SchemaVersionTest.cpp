@@ -47,6 +47,7 @@ Project everything() {
   p.uncertainty.samples = 7;
   p.brushes.push_back({"objective", 0, 1});
   p.study.screen = 5;
+  p.tuning.quantities[0].nominal = 0.9;
   p.modes[0].conditions.ambient_C = {-10, 10};
   p.modes[0].conditions.battery_C = {-10, 10};
   p.modes[0].conditions.drivetrain_C = {-10, 10};
