@@ -29,7 +29,7 @@ double dynamicPressureFactor(const Project& project) {
   return project.parameters.coolant.density_kg_per_m3 / (2.0 * area * area);
 }
 
-ElementLaw elementLaw(const Project& project, const PlantElement& element, bool activePump) {
+ElementLaw elementLaw(const Project& project, const PlantElement& element, bool activePump, double headFraction) {
   const auto& par = project.parameters;
   const double dyn = dynamicPressureFactor(project);
   const double boreM = par.lines.bore_mm * 1e-3;
@@ -50,8 +50,8 @@ ElementLaw elementLaw(const Project& project, const PlantElement& element, bool 
       if (activePump) {
         const PumpSpec& pump = project.components.at(element.component).pump.value();
         const double qMax = toCubicMetresPerSecond(pump.max_flow_Lpm);
-        law.head = pump.head_kPa * 1e3;
-        law.pumpShutoffKTerm = law.head / (qMax * qMax);
+        law.pumpShutoffKTerm = pump.head_kPa * 1e3 / (qMax * qMax);
+        law.head = headFraction * pump.head_kPa * 1e3;
         law.K += law.pumpShutoffKTerm;
       } else {
         zeta += kInactivePumpLossCoefficient;

@@ -28,7 +28,11 @@ struct ElementLaw {
 // resources/calibration.md.
 constexpr double kInactivePumpLossCoefficient = 1.0;
 
-ElementLaw elementLaw(const Project& project, const PlantElement& element, bool activePump);
+// `headFraction` scales an active pump's shut-off head: a pump run below its
+// rated speed n0 at n has, by the affinity laws, H0 (n/n0)^2 and a shut-off
+// flow qmax (n/n0), so its curve keeps the same H0/qmax^2 and is shifted down
+// (docs/method.md#tuning); a lower head gives less flow.
+ElementLaw elementLaw(const Project& project, const PlantElement& element, bool activePump, double headFraction = 1.0);
 
 // Dynamic pressure factor rho/(2 A^2) of the line bore: a loss coefficient
 // times this is a K in Pa/(m3/s)^2.

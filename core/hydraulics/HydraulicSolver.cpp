@@ -182,12 +182,15 @@ HydraulicSolution solveHydraulics(const Project& project, const PlantNetwork& pl
   const PlantMode& mode = plant.modes[modeIndex];
   auto isOpen = [&](std::size_t e) { return mode.open.empty() || mode.open.at(e); };
   std::vector<bool> active(elementCount, false);
-  for (int e : mode.activePumps) {
+  std::vector<double> headFraction(elementCount, 1.0);
+  for (std::size_t i = 0; i < mode.activePumps.size(); ++i) {
+    const int e = mode.activePumps[i];
     if (e < 0 || e >= static_cast<int>(elementCount) || plant.elements[e].kind != ElementKind::Pump) {
       sol.error = "mode " + std::to_string(mode.mode) + ": active pump " + std::to_string(e) + " is not a pump element";
       return sol;
     }
     active[e] = true;
+    if (i < mode.pumpHeadFraction.size()) headFraction[e] = mode.pumpHeadFraction[i];
   }
 
   std::vector<ElementLaw> laws(elementCount);
@@ -201,7 +204,7 @@ HydraulicSolution solveHydraulics(const Project& project, const PlantNetwork& pl
       sol.error = "pump element " + el.label + " belongs to a component without a pump";
       return sol;
     }
-    laws[e] = elementLaw(project, el, active[e]);
+    laws[e] = elementLaw(project, el, active[e], headFraction[e]);
     if (!std::isfinite(laws[e].K) || !std::isfinite(laws[e].R) || laws[e].K < 0 || laws[e].R <= 0) {
       sol.error = "element " + el.label + " has a non-physical loss (check its pressure-drop parameters)";
       return sol;

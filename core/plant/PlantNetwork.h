@@ -41,9 +41,13 @@ struct PlantElement {
 
 // The state of the plant in one mode.
 struct PlantMode {
-  int mode = 0;                       // mode number
-  std::vector<bool> open;             // per element: false for a closed valve
-  std::vector<int> activePumps;       // element indices of the driving pumps
+  int mode = 0;                  // mode number
+  std::vector<bool> open;        // per element: false for a closed valve
+  std::vector<int> activePumps;  // element indices of the driving pumps
+  // Per driving pump (parallel to activePumps): its shut-off head as a
+  // fraction of the rated head, (speed / rated speed)^2 by the affinity
+  // laws (docs/method.md#tuning). Empty: every pump at its rated curve.
+  std::vector<double> pumpHeadFraction;
   std::vector<int> groupOfComponent;  // per component: group index in ModeRouting, -1 idle
 };
 

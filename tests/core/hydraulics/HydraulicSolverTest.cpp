@@ -85,6 +85,31 @@ TEST_F(Hydraulics, PumpCurveMeetsSystemCurveOfSeriesElements) {
   EXPECT_EQ(s.pumpPower_W[a], 0.0);
 }
 
+// A pump run at a quarter of its rated head (half its speed, by the affinity
+// laws, docs/method.md#tuning) keeps H0/qmax^2: 60 f - q^2/60 = 0.075 q^2, so
+// the flow falls with the square root of the head fraction, to half.
+TEST_F(Hydraulics, PumpAtAFractionOfItsHeadGivesLessFlowAlongTheShiftedCurve) {
+  const int c1 = addComponent("A", 10, 20), c2 = addComponent("B", 20, 20);
+  const int n0 = node(), n1 = node(), n2 = node(), n3 = node();
+  const int pump = element(ElementKind::Pump, n0, n1, 0);
+  element(ElementKind::Component, n1, n2, c1);
+  element(ElementKind::Component, n2, n3, c2);
+  wire(n3, n0);
+  mode({pump});
+  const auto rated = solveHydraulics(project, plant, 0);
+  plant.modes[0].pumpHeadFraction = {0.25};
+  const auto slow = solveHydraulics(project, plant, 0);
+  ASSERT_TRUE(rated.converged && slow.converged) << rated.error << slow.error;
+  const double expected = std::sqrt(60.0 * 0.25 / (1.0 / 60.0 + 0.075));
+  EXPECT_NEAR(lpm(slow, pump), expected, 1e-6);
+  EXPECT_NEAR(lpm(slow, pump), 0.5 * lpm(rated, pump), 1e-6);
+  // Electric power H(q) q / eta: the head at the operating point times the
+  // flow, 15 - q^2/60 kPa at 12.79 L/min, about an eighth of the rated one.
+  const double head_kPa = 60.0 * 0.25 - expected * expected / 60.0;
+  EXPECT_NEAR(slow.pumpPower_W[pump], head_kPa * 1e3 * expected * kLpm / 0.45, 1e-6);
+  EXPECT_NEAR(slow.pumpPower_W[pump] / rated.pumpPower_W[pump], 0.125, 1e-9);
+}
+
 TEST_F(Hydraulics, ParallelBranchesShareFlowByTheirLossCoefficients) {
   // K_A = 0.025, K_B = 0.1 -> K_par = 1/(1/sqrt(.025)+1/sqrt(.1))^2 = 1/90;
   // 60 = (1/60 + 1/90) q^2 -> q = 46.476, split 2:1.
