@@ -7,6 +7,8 @@ packages=(
   build-essential cmake pkg-config ccache clang libclang-rt-14-dev
   qt6-base-dev qt6-svg-dev libqcustomplot-dev libgl-dev
   libboost-graph-dev libsundials-dev libeigen3-dev
+  # NLopt: BOBYQA for the tuning stage (docs/method.md#tuning)
+  libnlopt-dev
   libgraphviz-dev libnauty2-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth imagemagick poppler-utils

@@ -57,6 +57,13 @@ class ProgressPrinter {
   void operator()(const ProgressReport& r) {
     std::lock_guard lock(mutex_);
     const int decile = r.total > 0 ? static_cast<int>(10 * r.done / r.total) : -1;
+    // The tuning stage reports each architecture as it is tuned: few, and
+    // each takes a while.
+    if (r.stage == "tune" && !r.detail.empty()) {
+      stage_ = r.stage;
+      err_ << "[" << r.stage << "] " << r.done << "/" << r.total << "  " << r.detail << "\n" << std::flush;
+      return;
+    }
     if (r.stage == stage_ && decile == decile_) return;
     if (r.stage != stage_) decile_ = -2;
     if (r.stage == stage_ && decile <= decile_) return;
@@ -122,11 +129,18 @@ std::string projectDigest(const Project& project) {
 // Robust-front records (StudyJournal::sampleRecordId) go to `samples`, by
 // architecture and sample; the study checks that they are its objective
 // scenarios.
+// Tuning records (StudyJournal::tuningRecordId) go to `tuning`, by
+// architecture; the study replays them and simulates again what does not fit.
 using SampleRuns = std::map<std::pair<std::string, int>, std::vector<ScenarioResult>>;
+using TuningRuns = std::map<std::string, std::vector<ScenarioResult>>;
 std::map<std::string, std::vector<ScenarioResult>> journalRuns(StudyJournal::Contents& contents, const Project& project,
-                                                               SampleRuns* samples) {
+                                                               SampleRuns* samples, TuningRuns* tuning) {
   std::map<std::string, std::vector<ScenarioResult>> runs;
   for (DecodedArchitectureRuns& record : contents.records) {
+    if (const auto arch = StudyJournal::parseTuningRecordId(record.archId)) {
+      (*tuning)[*arch] = std::move(record.runs);
+      continue;
+    }
     if (const auto sample = StudyJournal::parseSampleRecordId(record.archId)) {
       (*samples)[{sample->archId, sample->sample}] = std::move(record.runs);
       continue;
@@ -227,7 +241,8 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   CommandLine cl(
       "study",
       "--out DIR [--project P] [--cycle FILE] [--sequences N] [--seed S] [--threads T] "
-      "[--screen K] [--uncertainty N [--uncertainty-seed S]] [--objective PRESET|FILE] [--front-axes A,B,...] "
+      "[--screen K] [--uncertainty N [--uncertainty-seed S]] [--tune [--tune-budget N] [--tune-ranks R]] "
+      "[--objective PRESET|FILE] [--front-axes A,B,...] "
       "[--timeseries LEVEL] [--no-pdf] | --resume DIR",
       "Runs the whole study: enumerate, place valves, verify, simulate every verified architecture in "
       "every scenario, performance objective (lower is better) and Pareto front. Writes DIR/architectures/*.json, "
@@ -248,6 +263,14 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
             "only for the K best by non-dominated rank, plus the whole screening front (0 = no screening; default: "
             "the project's study settings)");
   declareUncertaintyOptions(cl);
+  cl.flag("--tune",
+          "tune the control of the Pareto front and the ranks after it: each minimises the objective over the "
+          "project's tunable quantities (its \"tuning\" section) with the nominal study's references held fixed "
+          "(docs/method.md#tuning)");
+  cl.option("--tune-budget", "N",
+            "evaluations of the objective per tuned architecture, the nominal one included (default: the project's "
+            "tuning settings)");
+  cl.option("--tune-ranks", "R", "tune the front and R non-dominated ranks after it (default: the project's, 2)");
   cl.option("--objective", "PRESET|FILE",
             "rank by this objective instead of the project's: paper-eq9 (energy/max + t_heat/max), equal-service "
             "(also the pack's deficit to its targets) or a JSON objective file (docs/method.md#objective); saved "
@@ -335,6 +358,27 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   if (!readUncertaintyOptions(cl, err, &uncertainty)) return kExitBadInput;
   options.uncertaintySamples = uncertainty.samples;
   options.uncertaintySeed = uncertainty.seed;
+  if (cl.has("--tune") || cl.has("--tune-budget") || cl.has("--tune-ranks")) {
+    TuningSettings tuning = project->tuning;
+    tuning.enabled = tuning.enabled || cl.has("--tune");
+    if (cl.has("--tune-budget")) {
+      auto v = cl.integer("--tune-budget", 1, schema::kMaxTuningBudget, err);
+      if (!v) return kExitBadInput;
+      tuning.budget = static_cast<int>(*v);
+    }
+    if (cl.has("--tune-ranks")) {
+      auto v = cl.integer("--tune-ranks", 0, schema::kMaxTuningRanks, err);
+      if (!v) return kExitBadInput;
+      tuning.ranksBeyondFront = static_cast<int>(*v);
+    }
+    options.tuning = tuning;
+  }
+  if (options.tuning.value_or(project->tuning).enabled && project->tuning.quantities.empty()) {
+    err << "error: " << (projectPath.empty() ? std::string("the default project") : projectPath)
+        << ":/tuning/quantities: --tune asks to tune, but the project declares no tunable quantity (fix: add a "
+           "\"tuning\" section with \"quantities\", see docs/method.md#tuning)\n";
+    return kExitBadInput;
+  }
   if (sampling.threads) options.threads = workerThreads(*sampling.threads);
   if (auto detail = cl.value("--timeseries")) {
     if (*detail == "summary") {
@@ -364,6 +408,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   std::optional<StudyJournal> journal;
   std::map<std::string, std::vector<ScenarioResult>> finished;
   SampleRuns finishedSamples;
+  TuningRuns finishedTuning;
   try {
     if (hooks.writeOutputs && !resuming) {
       dir.emplace(*cl.value("--out"));
@@ -373,10 +418,11 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
       checkResumeRecord(dir->staging(), *project, dir->target());
       const std::string file = (std::filesystem::path(dir->staging()) / kJournalFile).string();
       StudyJournal::Contents contents = StudyJournal::read(file);
-      finished = journalRuns(contents, *project, &finishedSamples);
+      finished = journalRuns(contents, *project, &finishedSamples, &finishedTuning);
       journal.emplace(file, contents.validBytes);
       err << "resume: " << finished.size() << " architectures already simulated";
       if (!finishedSamples.empty()) err << ", " << finishedSamples.size() << " robust-front runs";
+      if (!finishedTuning.empty()) err << ", " << finishedTuning.size() << " architectures already tuned";
       err << "\n";
     }
     if (dir) prepareTimeSeriesFolder(dir->staging());
@@ -396,6 +442,14 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
                                                     int sample) -> std::optional<std::vector<ScenarioResult>> {
       auto it = finishedSamples.find({id, sample});
       if (it == finishedSamples.end()) return std::nullopt;
+      return std::move(it->second);
+    };
+
+  if (!finishedTuning.empty())
+    options.previousTuningRuns =
+        [&finishedTuning](const std::string& id) -> std::optional<std::vector<ScenarioResult>> {
+      auto it = finishedTuning.find(id);
+      if (it == finishedTuning.end()) return std::nullopt;
       return std::move(it->second);
     };
 
@@ -421,6 +475,15 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
       if (interrupt.interrupted() || !journalError.empty()) return;
       try {
         journal->append(StudyJournal::sampleRecordId(id, sample), runs);
+      } catch (const InputError& e) {
+        journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());
+      }
+    };
+  if (journal)
+    callbacks.tuningDone = [&](const std::string& id, const std::vector<ScenarioResult>& runs) {
+      if (interrupt.interrupted() || !journalError.empty()) return;
+      try {
+        journal->append(StudyJournal::tuningRecordId(id), runs);
       } catch (const InputError& e) {
         journalError = formatDiagnostics(underTarget(e, *dir).diagnostics());
       }
@@ -562,6 +625,34 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
     out << "robust front over " << study.uncertainty.samples
         << " parameter samples: " << (robust.empty() ? "-" : robust) << "; " << zero
         << " candidates never on the front\n";
+  }
+  if (study.tuning.ran) {
+    std::string nominalFront, tunedFront;
+    int improved = 0;
+    double bestGain = 0;
+    std::string bestId;
+    for (const ArchitectureResult& r : study.architectures) {
+      if (r.pareto) appendItem(nominalFront, " ", r.arch.id);
+      if (r.tunedPareto) appendItem(tunedFront, " ", r.arch.id);
+      if (!r.tuning || !r.tuning->error.empty()) continue;
+      const double gain = r.tuning->nominalObjective - r.tuning->tunedObjective;
+      improved += gain > 0;
+      if (gain > bestGain) bestGain = gain, bestId = r.arch.id;
+    }
+    auto list = [](const std::vector<std::string>& ids) {
+      std::string text;
+      for (const std::string& id : ids) appendItem(text, " ", id);
+      return text.empty() ? std::string("-") : text;
+    };
+    char gainText[64];
+    std::snprintf(gainText, sizeof gainText, "%.4f", bestGain);
+    out << "tuning: " << study.tuning.candidates << " architectures (the front and "
+        << study.tuning.settings.ranksBeyondFront << " ranks after it), " << study.tuning.simulations
+        << " simulations; " << improved << " improved"
+        << (bestId.empty() ? std::string() : ", most " + bestId + " by " + gainText) << "\n";
+    out << "tuned front: " << (tunedFront.empty() ? "-" : tunedFront)
+        << " (nominal: " << (nominalFront.empty() ? "-" : nominalFront) << "); entered: " << list(study.tuning.entered)
+        << "; left: " << list(study.tuning.left) << "\n";
   }
   out << "wrote " << dir->target() << " in " << elapsed << " s (" << study.threads << " threads)\n";
   const bool allOk = verified == static_cast<int>(study.architectures.size()) && failedRuns == 0;

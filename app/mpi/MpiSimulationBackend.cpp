@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -26,6 +27,15 @@ std::string resultMessage(std::size_t index, const std::vector<ScenarioResult>& 
   return message;
 }
 
+// The runs without their series, which only rank 0 writes: what the other
+// ranks are told, so that each holds the whole study after every pass.
+std::string metricsMessage(std::size_t index, std::vector<ScenarioResult> runs) {
+  for (ScenarioResult& r : runs) r.series = {};
+  std::string message = resultMessage(index, runs);
+  const auto length = static_cast<std::uint64_t>(message.size());
+  return std::string(reinterpret_cast<const char*>(&length), sizeof length) + message;
+}
+
 }  // namespace
 
 MpiSimulationBackend::MpiSimulationBackend(int rank, int size, int localThreads)
@@ -40,10 +50,12 @@ bool MpiSimulationBackend::agreeToStart(bool ok) {
 
 void MpiSimulationBackend::run(const std::vector<std::size_t>& architectures, const SimulateArchitecture& simulate,
                                const StoreArchitecture& store, const CancelFlag* cancel) {
+  std::string stored;  // rank 0: every result of this pass, metrics only
   if (rank_ == 0)
-    coordinate(architectures, simulate, store, cancel);
+    coordinate(architectures, simulate, store, cancel, stored);
   else
     serve(simulate);
+  share(stored, store);
   // A study may run several passes (a screened one: the screen, then the
   // full suite for the kept). No rank starts asking for the next pass's work
   // before every rank has finished this one, or rank 0 would take a worker's
@@ -51,9 +63,37 @@ void MpiSimulationBackend::run(const std::vector<std::size_t>& architectures, co
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
+// Every rank files every result of the pass, in rank 0's order: a later
+// stage that derives its work from earlier results (the tuning stage's
+// candidates and references, docs/method.md#tuning) then computes the same
+// on every rank.
+void MpiSimulationBackend::share(std::string& stored, const StoreArchitecture& store) {
+  std::uint64_t bytes = stored.size();
+  MPI_Bcast(&bytes, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  stored.resize(static_cast<std::size_t>(bytes));
+  // In pieces below MPI's int count.
+  constexpr std::uint64_t kPiece = 1u << 30;
+  for (std::uint64_t at = 0; at < bytes; at += kPiece)
+    MPI_Bcast(stored.data() + at, static_cast<int>(std::min(kPiece, bytes - at)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  if (rank_ == 0) return;
+  for (std::size_t at = 0; at + sizeof(std::uint64_t) <= stored.size();) {
+    std::uint64_t length = 0;
+    std::memcpy(&length, stored.data() + at, sizeof length);
+    at += sizeof length;
+    if (length > stored.size() - at || length < sizeof(std::int64_t))
+      throw std::runtime_error("tmsarch-mpi: the shared results are cut short");
+    std::int64_t index = 0;
+    std::memcpy(&index, stored.data() + at, sizeof index);
+    DecodedArchitectureRuns decoded = decodeArchitectureRuns(
+        std::string_view(stored).substr(at + sizeof index, static_cast<std::size_t>(length) - sizeof index));
+    store(static_cast<std::size_t>(index), std::move(decoded.runs));
+    at += static_cast<std::size_t>(length);
+  }
+}
+
 void MpiSimulationBackend::coordinate(const std::vector<std::size_t>& architectures,
                                       const SimulateArchitecture& simulate, const StoreArchitecture& store,
-                                      const CancelFlag* cancel) {
+                                      const CancelFlag* cancel, std::string& stored) {
   std::mutex handing, storing;
   std::size_t next = 0;
   perRank_.assign(static_cast<std::size_t>(size_), 0);
@@ -69,6 +109,7 @@ void MpiSimulationBackend::coordinate(const std::vector<std::size_t>& architectu
       while (auto index = take()) {
         std::vector<ScenarioResult> runs = simulate(*index);
         std::lock_guard lock(storing);
+        stored += metricsMessage(*index, runs);
         store(*index, std::move(runs));
         ++perRank_[0];
       }
@@ -97,6 +138,7 @@ void MpiSimulationBackend::coordinate(const std::vector<std::size_t>& architectu
       std::memcpy(&index, buffer.data(), sizeof index);
       DecodedArchitectureRuns decoded = decodeArchitectureRuns(std::string_view(buffer).substr(sizeof(std::int64_t)));
       std::lock_guard lock(storing);
+      stored += metricsMessage(static_cast<std::size_t>(index), decoded.runs);
       store(static_cast<std::size_t>(index), std::move(decoded.runs));
       ++perRank_[static_cast<std::size_t>(status.MPI_SOURCE)];
     }

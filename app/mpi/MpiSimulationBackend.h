@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/study/SimulationBackend.h"
@@ -32,7 +33,8 @@ class MpiSimulationBackend : public SimulationBackend {
 
  private:
   void coordinate(const std::vector<std::size_t>& architectures, const SimulateArchitecture& simulate,
-                  const StoreArchitecture& store, const CancelFlag* cancel);
+                  const StoreArchitecture& store, const CancelFlag* cancel, std::string& stored);
+  void share(std::string& stored, const StoreArchitecture& store);
   void serve(const SimulateArchitecture& simulate);
 
   int rank_;

@@ -5,6 +5,8 @@ add_library(tmsarch_study STATIC
   ParallelFor.h ParallelFor.cpp
   SimulationBackend.h LocalSimulationBackend.cpp
   Study.h Study.cpp
+  BoundedMinimizer.h BoundedMinimizer.cpp
+  Tuning.h Tuning.cpp
   StudyStages.h StudyStages.cpp
   StudyMetrics.h StudyMetrics.cpp
   ScenarioQuantities.h ScenarioQuantities.cpp
@@ -28,6 +30,9 @@ add_library(tmsarch_study STATIC
   FrontExplanation.h FrontExplanation.cpp
 )
 target_link_libraries(tmsarch_study PUBLIC tmsarch_model Threads::Threads PRIVATE tmsarch_warnings)
+# BOBYQA for the tuning stage (docs/method.md#tuning); private: no study
+# header names NLopt.
+target_link_libraries(tmsarch_study PRIVATE NLopt::nlopt)
 # The study ties every earlier stage together.
 target_link_libraries(tmsarch_study PUBLIC tmsarch_enumerate tmsarch_valves tmsarch_plant tmsarch_hydraulics
                       tmsarch_verify tmsarch_sim)

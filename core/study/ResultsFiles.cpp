@@ -149,6 +149,51 @@ json spreadsJson(const ParameterSpreads& spreads) {
   return j;
 }
 
+// The tuning stage (docs/method.md#tuning): what was tuned, the fronts
+// before and after, and per candidate its values, objectives and gain.
+json tuningJson(const StudyResult& study) {
+  const TuningSummary& t = study.tuning;
+  json quantities = json::array();
+  for (const TunableQuantity& q : t.settings.quantities) {
+    json e = {{"quantity", tunableLabel(q)}, {"lower", number(q.lower)}, {"upper", number(q.upper)}};
+    e["nominal"] = q.nominal ? number(*q.nominal) : json(nullptr);
+    quantities.push_back(e);
+  }
+  json nominalFront = json::array(), tunedFront = json::array(), archs = json::array();
+  for (const ArchitectureResult& r : study.architectures) {
+    if (r.pareto) nominalFront.push_back(r.arch.id);
+    if (r.tunedPareto) tunedFront.push_back(r.arch.id);
+    if (!r.tuning) continue;
+    const ArchitectureTuning& a = *r.tuning;
+    json values = json::object(), nominal = json::object();
+    for (std::size_t k = 0; k < a.labels.size(); ++k) {
+      values[a.labels[k]] = number(a.tuned[k]);
+      nominal[a.labels[k]] = number(a.nominal[k]);
+    }
+    const bool ok = a.error.empty();
+    archs.push_back({{"id", r.arch.id},
+                     {"complexity_factor", r.arch.complexity.factor},
+                     {"nominal_objective", ok ? number(a.nominalObjective) : json(nullptr)},
+                     {"tuned_objective", ok ? number(a.tunedObjective) : json(nullptr)},
+                     {"gain", ok ? number(a.nominalObjective - a.tunedObjective) : json(nullptr)},
+                     {"tuned_terms", ok ? json(a.tunedTerms.values) : json(nullptr)},
+                     {"nominal_values", nominal},
+                     {"tuned_values", values},
+                     {"evaluations", a.evaluations},
+                     {"simulated_evaluations", a.simulatedEvaluations},
+                     {"stop", a.stop},
+                     {"nominal_pareto", r.pareto},
+                     {"tuned_pareto", r.tunedPareto},
+                     {"error", ok ? json(nullptr) : json(a.error)}});
+  }
+  return {{"budget", t.settings.budget},   {"ranks_beyond_front", t.settings.ranksBeyondFront},
+          {"quantities", quantities},      {"references", study.objective.references},
+          {"candidates", t.candidates},    {"simulations", t.simulations},
+          {"nominal_front", nominalFront}, {"tuned_front", tunedFront},
+          {"entered_front", t.entered},    {"left_front", t.left},
+          {"architectures", archs}};
+}
+
 json architectureJson(const Project& project, const ArchitectureResult& r, int rank, bool screened, bool robust) {
   json j;
   j["id"] = r.arch.id;
@@ -346,6 +391,8 @@ json studyResultsToJson(const Project& project, const StudyResult& study) {
                       {"coverage", coverageJson(studyCoverage(study))},
                       {"complexity_distribution", complexityDistributionJson(studyComplexityDistribution(study))}};
   j["cancelled"] = study.cancelled;
+  // Written only when the stage ran, so that other studies' files stay as they were.
+  if (study.tuning.ran) j["tuning"] = tuningJson(study);
   if (study.settings.screen > 0) {
     const ScreeningCounts counts = screeningCounts(study);
     j["screening"] = {{"kept", study.settings.screen},

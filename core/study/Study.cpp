@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -99,6 +101,11 @@ class Reporter {
     if (!callbacks_.architectureDone) return;
     std::lock_guard lock(mutex_);
     callbacks_.architectureDone(result);
+  }
+  void tuningDone(const std::string& archId, const std::vector<ScenarioResult>& runs) {
+    if (!callbacks_.tuningDone) return;
+    std::lock_guard lock(mutex_);
+    callbacks_.tuningDone(archId, runs);
   }
   void sampleDone(const std::string& archId, int sample, const std::vector<ScenarioResult>& runs) {
     if (!callbacks_.sampleDone) return;
@@ -453,6 +460,133 @@ void runRobustFront(const StudyStages& stages, const Project& project, StudyResu
   for (std::size_t c = 0; c < candidates.size(); ++c) study.architectures[candidates[c]].robustness = robustness[c];
 }
 
+std::string tuningLine(const ArchitectureTuning& t) {
+  if (!t.error.empty()) return t.error;
+  char text[160];
+  const double gain =
+      t.nominalObjective != 0 ? 100.0 * (t.tunedObjective - t.nominalObjective) / std::abs(t.nominalObjective) : 0.0;
+  std::snprintf(text, sizeof text, "objective %.4f -> %.4f (%+.1f %%) in %d evaluations, %s", t.nominalObjective,
+                t.tunedObjective, gain, t.evaluations, t.stop.c_str());
+  return text;
+}
+
+// The tuning stage (docs/method.md#tuning): the front and the ranks after it
+// each minimise the objective, with the nominal study's references held
+// fixed, over the project's tunable quantities. A task is one candidate's
+// whole optimisation, simulated point after point in one thread, so its
+// result does not depend on where it runs; what it returns is the record of
+// its evaluations, and the store replays the optimiser over that record
+// (replayTuning), so every process files the same outcome.
+void runTuningStage(const StudyStages& stages, const Project& project, StudyResult& study,
+                    const std::vector<CycleSource>& cycles, const std::vector<int>& sourceOfScenario,
+                    const StudyOptions& options, Reporter& reporter, SimulationBackend& backend,
+                    const CancelFlag* cancel) {
+  Project tuned = project;
+  tuned.tuning = study.tuning.settings;
+  const std::size_t archCount = study.architectures.size();
+  std::vector<ObjectivePoint> points;
+  for (const ArchitectureResult& r : study.architectures)
+    points.push_back(r.verified ? ObjectivePoint{double(r.arch.complexity.factor), r.objective} : ObjectivePoint{});
+  const std::vector<int> ranks = paretoRanks(points);
+  const std::vector<std::size_t> which = objectiveScenarioIndices(project);
+  std::vector<TuningProblem> problems(archCount);
+  std::vector<std::size_t> candidates;
+  for (std::size_t a = 0; a < archCount; ++a) {
+    if (ranks[a] < 0 || ranks[a] > study.tuning.settings.ranksBeyondFront) continue;
+    const ArchitectureResult& r = study.architectures[a];
+    TuningProblem& problem = problems[a];
+    problem = {&tuned, &study.objective, {}, r.scenarios, study.tuning.settings.budget, cancel};
+    try {
+      problem.quantities = applicableQuantities(tuned, stages.buildPlant(tuned, r.arch));
+    } catch (const std::exception&) {
+      // The plant was built for verification; a failure here leaves the
+      // candidate with no quantities, which its result says.
+    }
+    candidates.push_back(a);
+  }
+  study.tuning.candidates = static_cast<int>(candidates.size());
+  std::vector<std::size_t> tasks;
+  std::int64_t done = 0;
+  for (std::size_t a : candidates) {
+    ArchitectureResult& r = study.architectures[a];
+    if (options.previousTuningRuns)
+      if (auto record = options.previousTuningRuns(r.arch.id))
+        if (auto outcome = replayTuning(problems[a], *record)) {
+          r.tuning = std::move(*outcome);
+          ++done;
+          continue;
+        }
+    tasks.push_back(a);
+  }
+  const auto total = static_cast<std::int64_t>(candidates.size());
+  reporter.progress("tune", done, total);
+  SimulateArchitecture simulateOne = [&](std::size_t a) {
+    const ArchitectureResult& r = study.architectures[a];
+    std::optional<PlantNetwork> plant;
+    try {
+      plant.emplace(stages.buildPlant(tuned, r.arch));
+    } catch (const std::exception&) {
+    }
+    TuningEvaluation evaluate = [&](const std::vector<double>& x) {
+      std::vector<ScenarioResult> runs;
+      Project atX = tuned;
+      PlantNetwork plantAtX = *plant;
+      applyTunedValues(problems[a].quantities, x, atX, plantAtX);
+      for (std::size_t s : which) {
+        const Scenario& scenario = atX.scenarios[s];
+        const CycleSource& source = cycles[sourceOfScenario[s]];
+        ScenarioResult result;
+        if (cancelled(cancel)) {
+          result = notRun(scenario, "not run: the study was cancelled");
+        } else if (!source.error.empty()) {
+          result = notRun(scenario, source.error);
+        } else {
+          try {
+            result = stages.simulate(atX, r.arch, plantAtX, scenario, *source.cycle, cancel);
+          } catch (const std::exception& e) {
+            result = notRun(scenario, "simulation failed: " + describe(e));
+          }
+          result.scenario = scenario.name;
+          result.kind = scenario.kind;
+          result.series = {};  // only the metrics enter the objective
+        }
+        runs.push_back(std::move(result));
+      }
+      return runs;
+    };
+    if (!plant) return std::vector<ScenarioResult>{};
+    return tuneArchitecture(problems[a], evaluate).evaluations;
+  };
+  StoreArchitecture store = [&](std::size_t a, std::vector<ScenarioResult>&& runs) {
+    ArchitectureResult& r = study.architectures[a];
+    std::optional<ArchitectureTuning> outcome = replayTuning(problems[a], runs);
+    if (!outcome) {
+      outcome = ArchitectureTuning{};
+      outcome->error = "the record of its evaluations does not replay";
+    }
+    study.tuning.simulations += static_cast<std::int64_t>(runs.size());
+    r.tuning = std::move(*outcome);
+    // Runs of a cancelled study may be cut short: they are not final.
+    if (!cancelled(cancel)) reporter.tuningDone(r.arch.id, runs);
+    reporter.progress("tune", ++done, total, r.arch.id + ": " + tuningLine(*r.tuning));
+  };
+  backend.run(tasks, simulateOne, store, cancel);
+  if (cancelled(cancel)) {
+    study.cancelled = true;
+    return;
+  }
+  std::vector<ObjectivePoint> tunedPoints = points;
+  for (std::size_t a = 0; a < archCount; ++a)
+    if (const auto& t = study.architectures[a].tuning; t && t->error.empty()) tunedPoints[a].y = t->tunedObjective;
+  const std::vector<bool> front = paretoFront(tunedPoints);
+  for (std::size_t a = 0; a < archCount; ++a) {
+    ArchitectureResult& r = study.architectures[a];
+    r.tunedPareto = front[a];
+    if (r.tunedPareto && !r.pareto) study.tuning.entered.push_back(r.arch.id);
+    if (!r.tunedPareto && r.pareto) study.tuning.left.push_back(r.arch.id);
+  }
+}
+
 }  // namespace
 
 StudyResult runStudyWith(const StudyStages& stages, const Project& project, const StudyOptions& options,
@@ -465,6 +599,7 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   study.uncertainty = project.uncertainty;
   if (options.uncertaintySamples) study.uncertainty.samples = *options.uncertaintySamples;
   if (options.uncertaintySeed) study.uncertainty.seed = *options.uncertaintySeed;
+  study.tuning.settings = options.tuning.value_or(project.tuning);
   study.threads = resolveThreads(options, study.settings);
   study.settings.threads = 0;  // results never depend on it; StudyResult::threads says what ran
   Reporter reporter(callbacks);
@@ -610,7 +745,15 @@ StudyResult runStudyWith(const StudyStages& stages, const Project& project, cons
   reporter.progress("pareto", 1, 1);
   study.timings.push_back({"pareto", secondsSince(start)});
 
-  // 5. The robust front over the parameter samples (docs/method.md#robust-front).
+  // 5. Tune the control of the front and the ranks after it (docs/method.md#tuning).
+  if (study.tuning.settings.enabled && !study.tuning.settings.quantities.empty() && !study.cancelled) {
+    start = Clock::now();
+    study.tuning.ran = true;
+    runTuningStage(stages, project, study, cycles, sourceOfScenario, options, reporter, backend, cancel);
+    study.timings.push_back({"tune", secondsSince(start)});
+  }
+
+  // 6. The robust front over the parameter samples (docs/method.md#robust-front).
   if (study.uncertainty.samples > 0 && !study.cancelled) {
     start = Clock::now();
     runRobustFront(stages, project, study, cycles, sourceOfScenario, options, reporter, backend, cancel);

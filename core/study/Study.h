@@ -13,6 +13,7 @@
 #include "core/sim/ScenarioResult.h"
 #include "core/study/Objective.h"
 #include "core/study/Robustness.h"
+#include "core/study/Tuning.h"
 #include "core/verify/Verifier.h"
 
 namespace tmsarch {
@@ -59,6 +60,10 @@ struct StudyOptions {
   // Asked once per candidate and sample; runs taken from here are not
   // reported through StudyCallbacks::sampleDone again.
   std::function<std::optional<std::vector<ScenarioResult>>(const std::string& archId, int sample)> previousSampleRuns;
+  // The same for the tuning stage (docs/method.md#tuning): the evaluations an
+  // earlier run recorded for an architecture (StudyCallbacks::tuningDone),
+  // replayed instead of simulated when they fit; asked once per candidate.
+  std::function<std::optional<std::vector<ScenarioResult>>(const std::string& archId)> previousTuningRuns;
   // Where each run's time series goes as soon as it is simulated (the CLI:
   // DIR/timeseries), before the architecture is reported done. When set,
   // the study keeps no series: its results hold metrics only, so memory does
@@ -66,6 +71,9 @@ struct StudyOptions {
   // Called from worker threads at once and must not throw (a failure is the
   // sink's to record). Null: the series stay in the results.
   std::function<void(const std::string& archId, const ScenarioResult& run)> seriesSink;
+  // Replaces Project::tuning for this run (docs/method.md#tuning): the CLI's
+  // --tune, --tune-budget and --tune-ranks applied to the project's.
+  std::optional<TuningSettings> tuning;
 };
 
 // How far an architecture got in a screened study (docs/method.md#screening).
@@ -101,6 +109,12 @@ struct ArchitectureResult {
   // objective's spread over the parameter samples; unset for an architecture
   // that was not a candidate and in a study without samples.
   std::optional<Robustness> robustness;
+  // Tuned studies only (docs/method.md#tuning): what tuning this candidate's
+  // control found; unset for an architecture that was not a candidate.
+  std::optional<ArchitectureTuning> tuning;
+  // On the front over (complexity factor, objective) with each candidate at
+  // its tuned objective and every other architecture at its nominal one.
+  bool tunedPareto = false;
 };
 
 // Figures of the enumeration stage kept for the report (the architectures
@@ -119,9 +133,20 @@ struct StageTiming {
   double elapsed_s = 0;
 };
 
+// The tuning stage as run (docs/method.md#tuning).
+struct TuningSummary {
+  bool ran = false;
+  TuningSettings settings;           // as run (overrides applied)
+  int candidates = 0;                // architectures tuned: the front and the ranks after it
+  std::int64_t simulations = 0;      // scenario simulations the stage ran (replayed ones not counted)
+  std::vector<std::string> entered;  // architecture ids on the tuned front but not on the nominal one
+  std::vector<std::string> left;     // on the nominal front but not on the tuned one
+};
+
 struct StudyResult {
   StudySettings settings;           // as run (overrides applied)
   UncertaintySettings uncertainty;  // as run (overrides applied); 0 samples: no robust front
+  TuningSummary tuning;
   EnumerationSummary enumeration;
   std::vector<ArchitectureResult> architectures;  // enumeration order
   ObjectiveDefinition objective;                  // the objective, its scenarios, maxima and references
@@ -147,6 +172,10 @@ struct StudyCallbacks {
   // thread, never concurrently with itself or architectureDone. What a
   // journal keeps so that a resumed run does not simulate them again.
   std::function<void(const std::string& archId, int sample, const std::vector<ScenarioResult>& runs)> sampleDone;
+  // Called once per tuned candidate with the evaluations it simulated
+  // (TuningRun::evaluations, metrics only), under the same rules as
+  // sampleDone: what a journal keeps so that a resumed run replays them.
+  std::function<void(const std::string& archId, const std::vector<ScenarioResult>& evaluations)> tuningDone;
 };
 
 // Enumerate -> place valves -> verify -> simulate every verified

@@ -115,3 +115,19 @@ std::optional<StudyJournal::SampleRecord> StudyJournal::parseSampleRecordId(std:
 }
 
 }  // namespace tmsarch
+
+namespace tmsarch {
+
+std::string StudyJournal::tuningRecordId(const std::string& archId) {
+  return archId + "@tuning";
+}
+
+std::optional<std::string> StudyJournal::parseTuningRecordId(std::string_view id) {
+  constexpr std::string_view kMark = "@tuning";
+  if (id.size() <= kMark.size() || id.substr(id.size() - kMark.size()) != kMark) return std::nullopt;
+  const std::string_view arch = id.substr(0, id.size() - kMark.size());
+  if (arch.find('@') != std::string_view::npos) return std::nullopt;
+  return std::string(arch);
+}
+
+}  // namespace tmsarch

@@ -49,6 +49,11 @@ class StudyJournal {
     int sample = 0;
   };
   static std::optional<SampleRecord> parseSampleRecordId(std::string_view id);
+  // A tuning record (docs/method.md#tuning) carries the evaluations one
+  // candidate's tuning simulated, under the id "<architecture>@tuning".
+  static std::string tuningRecordId(const std::string& archId);
+  // The architecture id of a tuning record's id; nullopt for any other id.
+  static std::optional<std::string> parseTuningRecordId(std::string_view id);
 
  private:
   std::string path_;

@@ -31,4 +31,7 @@ done
 case " $* " in *" --uncertainty "*)
   grep -q '"p_pareto"' "$scratch/single/results.json" || { echo "no robust front in results.json"; exit 1; } ;;
 esac
+case " $* " in *" --tune "*)
+  grep -q '"tuned_front"' "$scratch/single/results.json" || { echo "no tuned front in results.json"; exit 1; } ;;
+esac
 echo ok

@@ -3,11 +3,11 @@ tmsarch_add_gtest(test_study
           StudyDirectoryTest.cpp StudyDirectoryReaderTest.cpp
           ModeSequencesTest.cpp DecisionTreeTest.cpp ConfusionTest.cpp ArchitectureFeaturesTest.cpp
           FrontExplanationTest.cpp ScenarioResultCodecTest.cpp EnumerationFilesTest.cpp StudyJournalTest.cpp ScreeningFunnelTest.cpp
-          RobustFrontTest.cpp StudyMetricsTest.cpp ParetoNTest.cpp ObjectiveTermsTest.cpp
+          RobustFrontTest.cpp StudyMetricsTest.cpp ParetoNTest.cpp ObjectiveTermsTest.cpp BoundedMinimizerTest.cpp
   LIBS tmsarch_study)
 
 # The pipeline on the real stages (needs every stage library).
-tmsarch_add_gtest(test_study_real SOURCES RealStudyTest.cpp ScenarioCyclesTest.cpp LIBS tmsarch_study)
+tmsarch_add_gtest(test_study_real SOURCES RealStudyTest.cpp ScenarioCyclesTest.cpp TuningTest.cpp LIBS tmsarch_study)
 
 # The front and its neighbours at the default tolerances and at 1e-8
 # (docs/method.md#solver).
