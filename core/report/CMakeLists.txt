@@ -10,6 +10,7 @@ add_library(tmsarch_report_core STATIC
   StudyReport.h StudyReport.cpp
   ExplanationReport.h ExplanationReport.cpp
   RobustFrontReport.h RobustFrontReport.cpp
+  TuningReport.h TuningReport.cpp
   FrontExplanationReport.h FrontExplanationReport.cpp
   CoverageTables.h CoverageTables.cpp
   ArchitectureDrawing.h ArchitectureDrawing.cpp

@@ -13,6 +13,7 @@
 #include "core/report/FrontExplanationReport.h"
 #include "core/report/RobustFrontReport.h"
 #include "core/report/StudyCharts.h"
+#include "core/report/TuningReport.h"
 #include "core/study/CoverageFigures.h"
 #include "core/study/FrontExplanation.h"
 #include "core/study/FrontSteps.h"
@@ -543,6 +544,7 @@ ReportDocument buildStudyReport(const Project& p, const StudyResult& study, cons
   pareto.blocks.push_back(subheading("What each step up the front buys"));
   pareto.blocks.push_back(tableBlock(stepsTable(study)));
   doc.sections.push_back(std::move(pareto));
+  if (study.tuning.ran) doc.sections.push_back(tuningSection(study));
   if (study.uncertainty.samples > 0) doc.sections.push_back(robustFrontSection(study));
   doc.sections.push_back(frontExplanationSection(explainFront(p, study)));
 
