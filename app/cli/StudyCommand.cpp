@@ -31,6 +31,7 @@
 #include "core/report/StudyReport.h"
 #include "core/sim/ScenarioResult.h"
 #include "core/study/FrontExplanation.h"
+#include "core/study/Objective.h"
 #include "core/study/PremiseCheck.h"
 #include "core/study/ResultsFiles.h"
 #include "core/study/ScenarioCycles.h"
@@ -590,7 +591,7 @@ int runStudyCommand(const std::vector<std::string>& args, std::ostream& out, std
   out << study.architectures.size() << " unique architectures, " << verified << " verified, " << runs - failedRuns
       << "/" << runs << " simulations ok; Pareto front: " << (front.empty() ? "-" : front) << "\n";
   out << "objective: " << (study.objective.spec.preset.empty() ? "custom" : study.objective.spec.preset) << " ("
-      << objectiveFormula(study.objective.spec) << ")\n";
+      << signedObjectiveFormula(study.objective.spec) << ")\n";
   std::string paperFront;
   for (const ArchitectureResult& r : study.architectures)
     if (r.paperPareto) appendItem(paperFront, " ", r.arch.id);

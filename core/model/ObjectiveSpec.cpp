@@ -29,11 +29,15 @@ const std::vector<std::string_view>& objectivePresetNames() {
   return names;
 }
 
-std::string objectiveFormula(const ObjectiveSpec& spec) {
+std::string objectiveFormula(const ObjectiveSpec& spec, bool (*subtracted)(const std::string& metric)) {
   std::string out;
   for (std::size_t i = 0; i < spec.terms.size(); ++i) {
     const ObjectiveTerm& t = spec.terms[i];
-    if (i > 0) out += " + ";
+    const bool minus = subtracted && subtracted(t.metric);
+    if (i > 0)
+      out += minus ? " - " : " + ";
+    else if (minus)
+      out += "-";
     if (t.weight != 1) out += JsonReader::formatNumber(t.weight) + " x ";
     out += t.metric + "/" + (t.reference ? JsonReader::formatNumber(*t.reference) : std::string("max"));
   }

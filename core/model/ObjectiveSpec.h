@@ -40,7 +40,9 @@ ObjectiveSpec paperEq9Objective();
 ObjectiveSpec equalServiceObjective();
 std::optional<ObjectiveSpec> objectivePreset(std::string_view name);
 const std::vector<std::string_view>& objectivePresetNames();
-// "energy/max + t_heat/max", from the terms.
-std::string objectiveFormula(const ObjectiveSpec& spec);
+// "energy/max + t_heat/max", from the terms. `subtracted` says which terms
+// the objective subtracts (higher-is-better metrics: a direction core/study
+// knows, see signedObjectiveFormula); without it every term is added.
+std::string objectiveFormula(const ObjectiveSpec& spec, bool (*subtracted)(const std::string& metric) = nullptr);
 
 }  // namespace tmsarch

@@ -17,6 +17,7 @@
 #include "core/study/CoverageFigures.h"
 #include "core/study/FrontExplanation.h"
 #include "core/study/FrontSteps.h"
+#include "core/study/Objective.h"
 #include "core/study/PremiseCheck.h"
 #include "core/study/ScreeningFunnel.h"
 #include "core/study/TextJoin.h"
@@ -184,7 +185,7 @@ std::string objectiveText(const StudyResult& study) {
   std::string text =
       "Performance objective (lower is better, docs/method.md#objective): " +
       (spec.preset.empty() ? std::string("a custom objective") : "the " + spec.preset + " preset") +
-      ", j = " + objectiveFormula(spec) + ", each term a weighted sum over the objective scenarios (" + names +
+      ", j = " + signedObjectiveFormula(spec) + ", each term a weighted sum over the objective scenarios (" + names +
       ") divided by its reference; a cabin that never reaches comfort, or a target never reached, "
       "counts as the scenario duration. References: " +
       (references.empty() ? std::string("-") : references) + ". Both the complexity factor and j are minimised.";

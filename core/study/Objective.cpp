@@ -87,4 +87,13 @@ std::vector<std::optional<double>> performanceObjectives(const std::vector<std::
   return objectives;
 }
 
+std::string signedObjectiveFormula(const ObjectiveSpec& spec) {
+  return objectiveFormula(spec, [](const std::string& metric) {
+    static const Project kNone;
+    static const Scenario kAny;
+    const ScenarioQuantity* q = findScenarioQuantity(metric);
+    return q && q->fixedSense && q->sense(kNone, kAny) == MetricSense::Maximise;
+  });
+}
+
 }  // namespace tmsarch

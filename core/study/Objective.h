@@ -54,6 +54,10 @@ std::optional<ObjectiveTerms> objectiveTerms(const Project& project, const Objec
                                              const std::vector<ScenarioResult>& results);
 
 // Names of the objective scenarios of a project (see above).
+// The objective's formula with each term's sign: "energy_kWh/max +
+// t_heat_s/max - mean_cop/max" (a higher-is-better term is subtracted).
+std::string signedObjectiveFormula(const ObjectiveSpec& spec);
+
 std::vector<std::string> objectiveScenarios(const Project& project);
 std::vector<std::string> objectiveScenarios(const Project& project, const ObjectiveSpec& spec);
 

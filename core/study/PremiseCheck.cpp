@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/study/Objective.h"
+
 namespace tmsarch {
 namespace {
 
@@ -21,7 +23,7 @@ std::string warningFor(const TargetTally& t, const ObjectiveSpec& spec) {
   return "in " + t.scenario + " the " + what + " ends outside its target in " + std::to_string(t.missed()) + " of " +
          std::to_string(t.compared) + " architectures (up to " + fixed(t.worstFinalDistance_K, 1) +
          " K from it at the end, up to " + fixed(t.worstDeficit_Kh, 3) + " K·h outside it), and the objective (" +
-         (spec.preset.empty() ? std::string("custom") : spec.preset) + ": " + objectiveFormula(spec) +
+         (spec.preset.empty() ? std::string("custom") : spec.preset) + ": " + signedObjectiveFormula(spec) +
          ") does not count it: an architecture can rank well by leaving the " + what + " outside its target";
 }
 

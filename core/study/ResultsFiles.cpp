@@ -19,6 +19,7 @@
 #include "core/model/ProjectSchema.h"
 #include "core/study/CoverageFigures.h"
 #include "core/study/ModeSequences.h"
+#include "core/study/Objective.h"
 #include "core/study/ParallelFor.h"
 #include "core/study/Pareto.h"
 #include "core/study/PremiseCheck.h"
@@ -349,7 +350,7 @@ json studyResultsToJson(const Project& project, const StudyResult& study) {
        "j = sum of weight x V/R over the terms (a higher-is-better term subtracted), V a weighted sum over the "
        "objective scenarios, R the term's reference or its largest value over the simulated architectures; "
        "comfort or a target not reached counts as the scenario duration"},
-      {"formula", objectiveFormula(study.objective.spec)},
+      {"formula", signedObjectiveFormula(study.objective.spec)},
       {"spec", objectiveToJson(study.objective.spec)},
       {"references", study.objective.references},
       {"note", study.objective.note.empty() ? json(nullptr) : json(study.objective.note)},

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QStringList>
 
+#include "core/study/Objective.h"
 #include "core/study/PremiseCheck.h"
 #include "ui/study/StudyResults.h"
 
@@ -38,7 +39,7 @@ void PremiseBanner::refresh() {
   QStringList lines;
   lines << tr("Ranked by %1: %2")
                .arg(spec.preset.empty() ? tr("a custom objective") : QString::fromStdString(spec.preset),
-                    QString::fromStdString(objectiveFormula(spec)));
+                    QString::fromStdString(signedObjectiveFormula(spec)));
   if (!study->objective.note.empty()) lines << QString::fromStdString(study->objective.note);
   const PremiseCheck premise = checkPremise(results_->project(), *study);
   QStringList tallies;

@@ -182,5 +182,19 @@ TEST(PremiseCheck, AMissedTargetTheObjectiveDoesNotCountIsSaidWithItsNumbers) {
   EXPECT_TRUE(checkPremise(p, study).holds());
 }
 
+// The formula the files, the banner and the report print says which terms
+// are subtracted: a higher-is-better metric (mean COP) takes a minus, also
+// as the first term; the lower-is-better ones a plus. Without the signs
+// (core/model alone knows no direction) every term is added.
+TEST(ObjectiveTerms, TheFormulaSubtractsAHigherIsBetterTerm) {
+  ObjectiveSpec spec;
+  spec.terms = {{"energy_kWh", 1, std::nullopt}, {"mean_cop", 2, 3.5}};
+  EXPECT_EQ(signedObjectiveFormula(spec), "energy_kWh/max - 2 x mean_cop/3.5");
+  EXPECT_EQ(objectiveFormula(spec), "energy_kWh/max + 2 x mean_cop/3.5");
+  spec.terms = {{"mean_cop", 1, std::nullopt}, {"t_heat_s", 1, std::nullopt}};
+  EXPECT_EQ(signedObjectiveFormula(spec), "-mean_cop/max + t_heat_s/max");
+  EXPECT_EQ(signedObjectiveFormula(equalServiceObjective()), "energy_kWh/max + t_heat_s/max + battery_deficit_Kh/max");
+}
+
 }  // namespace
 }  // namespace tmsarch
