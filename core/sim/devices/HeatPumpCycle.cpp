@@ -53,7 +53,6 @@
 namespace tmsarch {
 namespace {
 
-constexpr double kKelvin = 273.15;
 // Step (or bracket width) at which a root search stops: far below any
 // temperature difference the thermal model resolves, yet several hundred ulps
 // at 80 degC, so round-off cannot stall it.
