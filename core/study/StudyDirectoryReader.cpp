@@ -396,6 +396,104 @@ ArchitectureResult readArchitecture(const Project& project, const Fields& f, con
   return r;
 }
 
+// A quantity from its label in results.json (tunableLabel): "pump_head mode
+// 1 LCC" or a setpoint's kind name.
+std::optional<TunableQuantity> quantityFromLabel(const std::string& label) {
+  const std::size_t space = label.find(' ');
+  const std::optional<TunableKind> kind = tunableKindFromName(label.substr(0, space));
+  if (!kind) return std::nullopt;
+  TunableQuantity q;
+  q.kind = *kind;
+  if (*kind != TunableKind::PumpHead) return space == std::string::npos ? std::optional(q) : std::nullopt;
+  const std::string_view rest = std::string_view(label).substr(std::min(space, label.size()));
+  constexpr std::string_view kMode = " mode ";
+  if (!rest.starts_with(kMode)) return std::nullopt;
+  const char* digits = rest.data() + kMode.size();
+  auto [end, ec] = std::from_chars(digits, rest.data() + rest.size(), q.mode);
+  if (ec != std::errc() || end == rest.data() + rest.size() || *end != ' ') return std::nullopt;
+  q.pump = std::string(end + 1, rest.data() + rest.size());
+  // Only what tunableLabel writes: no sign, no leading zero, a pump named.
+  return !q.pump.empty() && tunableLabel(q) == label ? std::optional(q) : std::nullopt;
+}
+
+// The values of one candidate, an object by label, in the order of the
+// stage's quantities (the order tuning used; JSON objects keep none).
+std::vector<double> tunedValues(const Fields& f, const json& a, const std::string& ptr, const char* key,
+                                const std::vector<std::string>& labels) {
+  std::vector<double> out;
+  for (const std::string& label : labels)
+    out.push_back(f.number(f.member(a, ptr, key), ptr + "/" + key, label.c_str()));
+  return out;
+}
+
+// The tuning stage (docs/method.md#tuning) as ResultsFiles wrote it: an
+// architecture whose tuning failed has no objectives in the file, so its
+// objectives read as 0, as for one whose nominal run failed.
+void readTuning(const Fields& f, const json& t, StudyResult& study, const std::string& file) {
+  const std::string tp = "/tuning";
+  TuningSummary& s = study.tuning;
+  s.ran = true;
+  s.settings.enabled = true;  // the stage runs only when asked to
+  s.settings.budget = static_cast<int>(f.integer(t, tp, "budget"));
+  s.settings.ranksBeyondFront = static_cast<int>(f.integer(t, tp, "ranks_beyond_front"));
+  std::vector<std::string> order;
+  const json& quantities = f.array(t, tp, "quantities");
+  for (std::size_t i = 0; i < quantities.size(); ++i) {
+    const std::string qp = tp + "/quantities/" + std::to_string(i);
+    const std::string label = f.string(quantities[i], qp, "quantity");
+    std::optional<TunableQuantity> q = quantityFromLabel(label);
+    if (!q) refuse(file, qp + "/quantity", inQuotes(JsonReader::printable(label)) + " is not a tunable quantity");
+    q->lower = f.number(quantities[i], qp, "lower");
+    q->upper = f.number(quantities[i], qp, "upper");
+    q->nominal = f.optionalNumber(quantities[i], qp, "nominal");
+    s.settings.quantities.push_back(*q);
+    order.push_back(label);
+  }
+  s.candidates = static_cast<int>(f.integer(t, tp, "candidates"));
+  s.simulations = f.integer(t, tp, "simulations");
+  s.entered = f.strings(t, tp, "entered_front");
+  s.left = f.strings(t, tp, "left_front");
+  auto rowOf = [&](const std::string& id, const std::string& where) -> ArchitectureResult& {
+    for (ArchitectureResult& r : study.architectures)
+      if (r.arch.id == id) return r;
+    refuse(file, where, "architecture " + inQuotes(JsonReader::printable(id)) + " is not in the study");
+  };
+  for (const std::string& id : f.strings(t, tp, "tuned_front")) rowOf(id, tp + "/tuned_front").tunedPareto = true;
+  const json& archs = f.array(t, tp, "architectures");
+  for (std::size_t i = 0; i < archs.size(); ++i) {
+    const std::string ap = tp + "/architectures/" + std::to_string(i);
+    const json& a = archs[i];
+    ArchitectureResult& r = rowOf(f.string(a, ap, "id"), ap + "/id");
+    ArchitectureTuning out;
+    for (const std::string& label : order)
+      if (f.member(a, ap, "tuned_values").contains(label)) out.labels.push_back(label);
+    if (out.labels.size() != f.member(a, ap, "tuned_values").size())
+      refuse(file, ap + "/tuned_values", "a value of a quantity the stage did not tune");
+    out.nominal = tunedValues(f, a, ap, "nominal_values", out.labels);
+    out.tuned = tunedValues(f, a, ap, "tuned_values", out.labels);
+    out.error = f.optionalString(a, ap, "error").value_or("");
+    if (out.error.empty()) {
+      out.nominalObjective = f.number(a, ap, "nominal_objective");
+      out.tunedObjective = f.number(a, ap, "tuned_objective");
+      for (std::size_t k = 0; k < f.array(a, ap, "tuned_terms").size(); ++k) {
+        const json& v = a["tuned_terms"][k];
+        if (!v.is_number()) refuse(file, ap + "/tuned_terms/" + std::to_string(k), "expected a number");
+        out.tunedTerms.values.push_back(v.get<double>());
+      }
+      // Absent in files written before they were saved.
+      if (f.optionalMember(a, "tuned_energy_kWh")) {
+        out.tunedTerms.energy_kWh = f.number(a, ap, "tuned_energy_kWh");
+        out.tunedTerms.tHeat_s = f.number(a, ap, "tuned_t_heat_s");
+        out.tunedTerms.notReached = static_cast<int>(f.integer(a, ap, "tuned_not_reached"));
+      }
+    }
+    out.evaluations = static_cast<int>(f.integer(a, ap, "evaluations"));
+    out.simulatedEvaluations = static_cast<int>(f.integer(a, ap, "simulated_evaluations"));
+    out.stop = f.string(a, ap, "stop");
+    r.tuning = std::move(out);
+  }
+}
+
 // The splitter of one CSV line: fields may be quoted with "" for a quote.
 std::vector<std::string> csvFields(std::string_view line) {
   std::vector<std::string> out(1);
@@ -616,6 +714,9 @@ LoadedStudy readStudyDirectory(const std::string& dir, const StudyDirectoryOptio
     refuse(file, "/enumeration/unique_architectures",
            std::to_string(listed) + " architectures announced but " + std::to_string(study.architectures.size()) +
                " listed");
+
+  if (const json* tuning = f.optionalMember(results, "tuning"); tuning && !tuning->is_null())
+    readTuning(f, *tuning, study, file);
 
   if (options.timeSeries) readTimeSeries(study, root, options.threads);
   return out;

@@ -33,7 +33,9 @@ inline constexpr const char* kStudyResultsFormat = "tmsarch-results/1";
 // newer format, or whose files disagree about the project. Keys it does not
 // know are ignored, so later additions to the files do not break it.
 // The per-mode metrics and group flows are read back (an explanation of the
-// front needs them). Not stored, hence zero after reading: ScenarioResult::energyMoved_kWh,
+// front needs them), and so is the tuning stage (StudyResult::tuning,
+// ArchitectureResult::tuning and tunedPareto; absent: a study that did not
+// tune). Not stored, hence zero after reading: ScenarioResult::energyMoved_kWh,
 // rhsEvaluations and solverSteps.
 LoadedStudy readStudyDirectory(const std::string& dir, const StudyDirectoryOptions& options = {});
 

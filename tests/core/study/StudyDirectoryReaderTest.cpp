@@ -260,6 +260,113 @@ TEST_F(StudyDirectoryReading, ReadsBackTheRobustFront) {
       << refusal();
 }
 
+void expectSameTuning(const ArchitectureTuning& a, const ArchitectureTuning& b) {
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.nominal, b.nominal);
+  EXPECT_EQ(a.tuned, b.tuned);
+  EXPECT_EQ(a.nominalObjective, b.nominalObjective);
+  EXPECT_EQ(a.tunedObjective, b.tunedObjective);
+  EXPECT_EQ(a.tunedTerms.values, b.tunedTerms.values);
+  EXPECT_EQ(a.tunedTerms.energy_kWh, b.tunedTerms.energy_kWh);
+  EXPECT_EQ(a.tunedTerms.tHeat_s, b.tunedTerms.tHeat_s);
+  EXPECT_EQ(a.tunedTerms.notReached, b.tunedTerms.notReached);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.simulatedEvaluations, b.simulatedEvaluations);
+  EXPECT_EQ(a.stop, b.stop);
+  EXPECT_EQ(a.error, b.error);
+}
+
+// A tuned study (docs/method.md#tuning) opens with what the stage found:
+// the settings as run, the fronts and every candidate's values and
+// objectives, in the order the stage tuned them.
+TEST_F(StudyDirectoryReading, ReadsBackTheTuningStage) {
+  TuningSummary& t = study_.tuning;
+  t.ran = true;
+  t.settings.enabled = true;
+  t.settings.budget = 12;
+  t.settings.ranksBeyondFront = 1;
+  // Labels not in alphabetical order: the file's objects sort their keys.
+  t.settings.quantities = {{TunableKind::PumpHead, 2, "LCC", 0.25, 1.0, std::nullopt},
+                           {TunableKind::BatteryHeatSupply, 0, "", 25, 40, 30.0},
+                           {TunableKind::PumpHead, 1, "LCC", 0.5, 1.0, 0.75}};
+  t.candidates = 2;
+  t.simulations = 19;
+  t.entered = {};
+  t.left = {"arch-001"};
+  ArchitectureTuning a;
+  a.labels = {"pump_head mode 2 LCC", "battery_heat_supply_C", "pump_head mode 1 LCC"};
+  a.nominal = {1.0, 35.0, 1.0};
+  a.tuned = {0.625, 31.25, 0.8125};
+  a.nominalObjective = 1.5;
+  a.tunedObjective = 1.125;
+  a.tunedTerms = {0.875, 850.0, 1, {0.875, 850.0}};
+  a.evaluations = 12;
+  a.simulatedEvaluations = 11;
+  a.stop = "budget spent";
+  study_.architectures[0].tuning = a;
+  ArchitectureTuning failed;  // as Tuning.cpp leaves one without a nominal objective
+  failed.labels = {"battery_heat_supply_C"};
+  failed.nominal = {35.0};
+  failed.tuned = {35.0};
+  failed.error = "no nominal objective (an objective scenario failed)";
+  failed.stop = "";
+  study_.architectures[2].tuning = failed;
+  study_.architectures[0].pareto = true;
+  study_.architectures[0].tunedPareto = false;
+  study_.architectures[2].pareto = study_.architectures[2].tunedPareto = true;
+  fs::remove_all(dir_);
+  writeStudyFiles(project_, study_, dir_.string());
+
+  const LoadedStudy back = readStudyDirectory(dir_.string());
+  const TuningSummary& b = back.study.tuning;
+  EXPECT_TRUE(b.ran);
+  EXPECT_EQ(b.settings, t.settings);
+  EXPECT_EQ(b.candidates, 2);
+  EXPECT_EQ(b.simulations, 19);
+  EXPECT_EQ(b.entered, t.entered);
+  EXPECT_EQ(b.left, t.left);
+  ASSERT_EQ(back.study.architectures.size(), 3u);
+  ASSERT_TRUE(back.study.architectures[0].tuning);
+  expectSameTuning(*back.study.architectures[0].tuning, a);
+  EXPECT_FALSE(back.study.architectures[1].tuning);
+  ASSERT_TRUE(back.study.architectures[2].tuning);
+  expectSameTuning(*back.study.architectures[2].tuning, failed);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(back.study.architectures[i].tunedPareto, study_.architectures[i].tunedPareto) << i;
+  // Written again, the block is the same.
+  const json written = json::parse(readFile((dir_ / "results.json").string()));
+  const json again = json::parse(serializeStudyResults(back.project, back.study));
+  EXPECT_EQ(again["tuning"], written["tuning"]);
+
+  editJson("results.json", [](json& j) { j["tuning"]["quantities"][0]["quantity"] = "pump_head mode x LCC"; });
+  EXPECT_NE(refusal().find("/tuning/quantities/0/quantity: \"pump_head mode x LCC\" is not a tunable quantity"),
+            std::string::npos)
+      << refusal();
+  editJson("results.json", [](json& j) {
+    j["tuning"]["quantities"][0]["quantity"] = "pump_head mode 2 LCC";
+    j["tuning"]["architectures"][0]["id"] = "arch-009";
+  });
+  EXPECT_NE(refusal().find("/tuning/architectures/0/id: architecture \"arch-009\" is not in the study"),
+            std::string::npos)
+      << refusal();
+}
+
+// A file of a study that did not tune, or written before tuning existed,
+// has no block: nothing reads as tuned.
+TEST_F(StudyDirectoryReading, AFileWithoutTuningReadsAsNotTuned) {
+  const json written = json::parse(readFile((dir_ / "results.json").string()));
+  EXPECT_FALSE(written.contains("tuning"));
+  const LoadedStudy back = readStudyDirectory(dir_.string());
+  EXPECT_FALSE(back.study.tuning.ran);
+  EXPECT_TRUE(back.study.tuning.settings.quantities.empty());
+  for (const ArchitectureResult& r : back.study.architectures) {
+    EXPECT_FALSE(r.tuning) << r.arch.id;
+    EXPECT_FALSE(r.tunedPareto) << r.arch.id;
+  }
+  ASSERT_EQ(back.study.architectures.size(), 3u);
+  EXPECT_TRUE(back.study.architectures[0].pareto);
+}
+
 TEST_F(StudyDirectoryReading, RefusesADirectoryWithoutRunJson) {
   fs::remove(dir_ / "run.json");
   const std::string why = refusal();
