@@ -14,6 +14,7 @@
 #include <QSignalSpy>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTest>
 #include <QTextBlock>
@@ -30,6 +31,7 @@
 #include "ui/document/ProjectDocument.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/ResultsWorkspace.h"
+#include "ui/results/ArchitectureTableModel.h"
 #include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ChosenFront.h"
 #include "ui/results/DiscoveryPanel.h"
@@ -37,6 +39,7 @@
 #include "ui/results/FrontStepsPanel.h"
 #include "ui/results/ParallelCoordinatesView.h"
 #include "ui/results/ParetoChart.h"
+#include "ui/results/PremiseBanner.h"
 #include "ui/results/ResultsBanner.h"
 #include "ui/scenarios/ScenarioEditor.h"
 #include "ui/scenarios/ScenarioTable.h"
@@ -301,6 +304,91 @@ class ResultsTest : public QObject {
       for (int i = 0; i < axis->count(); ++i)
         QVERIFY2(!axis->itemText(i).contains("Eq."), qPrintable(axis->itemText(i)));
     QVERIFY(chart->yAxisChoice()->findText("performance objective") >= 0);
+  }
+
+  // A tuned study (docs/method.md#tuning) on the stepped study's front
+  // arch-001 (32, 1.70), arch-004 (35, 1.62), arch-009 (40, 1.55): arch-002
+  // (33, 1.73) tuned to 1.60 enters the front, arch-004 tuned to 1.50 beats
+  // arch-009 tuned to 1.52, which leaves it. Each tuned objective is a
+  // marker beside its nominal point; a click on it selects the architecture;
+  // the table has the tuned objective and the gain.
+  void aTunedStudyShowsTheTunedPointsTheTunedFrontAndTheGain() {
+    MainWindow w;
+    QVERIFY(showOnResultsTab(w));
+    ParetoChart* chart = w.paretoChart();
+    StudyResult study = steppedStudy(w.document()->project());
+    auto tune = [&](int row, double tunedObjective) {
+      ArchitectureResult& r = study.architectures[static_cast<std::size_t>(row)];
+      ArchitectureTuning t;
+      t.labels = {"battery_heat_supply_C"};
+      t.nominal = {35};
+      t.tuned = {31};
+      t.nominalObjective = *r.objective;
+      t.tunedObjective = tunedObjective;
+      t.evaluations = 9;
+      t.stop = "converged";
+      r.tuning = t;
+    };
+    tune(1, 1.60);
+    tune(3, 1.50);
+    tune(8, 1.52);
+    for (int row : {0, 1, 3}) study.architectures[static_cast<std::size_t>(row)].tunedPareto = true;
+    study.tuning.ran = true;
+    study.tuning.candidates = 3;
+    study.tuning.entered = {"arch-002"};
+    study.tuning.left = {"arch-009"};
+    showResults(w, study);
+
+    QCOMPARE(chart->tunedRows(), (std::vector<int>{1, 3, 8}));
+    for (int row : chart->tunedRows())
+      QCOMPARE(*chart->tunedValue(row), study.architectures[static_cast<std::size_t>(row)].tuning->tunedObjective);
+    QCOMPARE(chart->tunedFrontRows(), (std::vector<int>{0, 1, 3}));
+    QCOMPARE(chart->frontRows(), (std::vector<int>{0, 3, 8}));  // the nominal front unchanged
+    QVERIFY(chart->legendEntries().contains("tuned"));
+    QVERIFY(chart->legendEntries().contains("tuned front"));
+    // The tuned marker sits at the nominal point's complexity, lower.
+    const QPointF nominal = *chart->pointPixel(3), marker = *chart->tunedPointPixel(3);
+    QCOMPARE(marker.x(), nominal.x());
+    QVERIFY2(marker.y() > nominal.y() + 20, qPrintable(QString("%1 vs %2").arg(marker.y()).arg(nominal.y())));
+    // The axis holds the lowest tuned objective.
+    QVERIFY(chart->plot()->yAxis->range().lower < 1.50);
+
+    // A click on arch-004's tuned marker selects arch-004; the hover names
+    // both objectives and the gain.
+    QTest::mouseClick(chart->plot(), Qt::LeftButton, Qt::NoModifier, marker.toPoint());
+    QCOMPARE(w.selection()->current(), 3);
+    const QPoint at = chart->tunedPointPixel(1)->toPoint();
+    QMouseEvent hover(QEvent::MouseMove, QPointF(at), QPointF(chart->plot()->mapToGlobal(at)), Qt::NoButton,
+                      Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(chart->plot(), &hover);
+    QCOMPARE(chart->hoverText(), QString("arch-002: complexity factor = 33, performance objective = 1.73; tuned "
+                                         "objective 1.6 (nominal 1.73, gain 0.13), entered the front by tuning"));
+    QVERIFY2(chart->premiseBanner()->summary().contains("Tuned 3: entered the front arch-002; left arch-009"),
+             qPrintable(chart->premiseBanner()->summary()));
+    QVERIFY(chart->premiseBanner()->details().contains(
+        "Tuning 3 architecture(s): entered the front arch-002; left it arch-009."));
+
+    // The table: the tuned objective and the gain, a dash where not tuned.
+    QTableView* table = w.architectureTable()->table();
+    QVERIFY(!table->isColumnHidden(ArchitectureTableModel::TunedObjective));
+    QVERIFY(!table->isColumnHidden(ArchitectureTableModel::Gain));
+    const QAbstractItemModel* model = table->model();  // sorted by id: the rows of the study
+    QCOMPARE(model->index(3, ArchitectureTableModel::TunedObjective).data().toString(), QString("1.500"));
+    QCOMPARE(model->index(3, ArchitectureTableModel::Gain).data().toString(), QString("0.120"));
+    QCOMPARE(model->index(8, ArchitectureTableModel::Gain).data().toString(), QString("0.030"));
+    QCOMPARE(model->index(0, ArchitectureTableModel::TunedObjective).data().toString(), QString("—"));
+
+    // Another vertical metric: the tuned objective is no value of it.
+    chart->setAxes(StudyMetric::ComplexityFactor, StudyMetric::WeightedEnergy);
+    QVERIFY(chart->tunedRows().empty());
+    QVERIFY(!chart->legendEntries().contains("tuned"));
+    chart->setAxes(StudyMetric::ComplexityFactor, StudyMetric::Objective);
+    QCOMPARE(chart->tunedRows().size(), std::size_t{3});
+    // An untuned study hides the columns and the entries.
+    showResults(w, steppedStudy(w.document()->project()));
+    QVERIFY(chart->tunedRows().empty());
+    QVERIFY(!chart->legendEntries().contains("tuned front"));
+    QVERIFY(table->isColumnHidden(ArchitectureTableModel::Gain));
   }
 
   // The robust front (docs/method.md#robust-front): a bar from p5 to p95 of

@@ -9,6 +9,9 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProcess>
@@ -23,6 +26,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <functional>
+#include <map>
 
 #include "core/model/ArchitectureFile.h"
 #include "core/model/ProjectFile.h"
@@ -36,6 +40,7 @@
 #include "ui/results/ArchitectureTablePanel.h"
 #include "ui/results/ArchitectureViewPanel.h"
 #include "ui/results/ParetoChart.h"
+#include "ui/results/PremiseBanner.h"
 #include "ui/results/ResultsBanner.h"
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/study/StudyResults.h"
@@ -346,6 +351,50 @@ class StudyDirectoryTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().contains("run.json does not say \"complete\": true"),
              qPrintable(w.statusBar()->currentMessage()));
     QCOMPARE(w.results()->count(), 0);
+  }
+
+  // A study tuned on the command line (docs/method.md#tuning) opens with
+  // its tuned points: the chart's are the file's tuned objectives, and the
+  // banner names the change to the front.
+  void aStudyTunedOnTheCommandLineOpensWithItsTunedPoints() {
+    Project p = project_;
+    p.tuning.quantities = {{TunableKind::BatteryHeatSupply, 0, "", 25, 40, std::nullopt}};
+    const QString projectPath = scratch_.filePath("tuned.json");
+    saveProject(p, projectPath.toStdString());
+    const QString dir = scratch_.filePath("tuned-study");
+    QProcess cli;
+    cli.setProcessChannelMode(QProcess::MergedChannels);
+    cli.start(QStringLiteral(TMSARCH_CLI), {"study", "--project", projectPath, "--out", dir, "--no-pdf", "--threads",
+                                            "2", "--tune", "--tune-budget", "3", "--tune-ranks", "0"});
+    QVERIFY(cli.waitForFinished(180000));
+    QVERIFY2(cli.exitCode() == 0 || cli.exitCode() == 1, cli.readAll().constData());
+    QFile file(dir + "/results.json");
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject tuning = QJsonDocument::fromJson(file.readAll()).object().value("tuning").toObject();
+    QVERIFY(!tuning.isEmpty());
+    std::map<QString, double> written;
+    for (const QJsonValue& a : tuning.value("architectures").toArray())
+      if (a.toObject().value("error").isNull())
+        written[a.toObject().value("id").toString()] = a.toObject().value("tuned_objective").toDouble();
+    QVERIFY(!written.empty());
+
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openStudyResults(dir));
+    ParetoChart* chart = w.paretoChart();
+    QCOMPARE(chart->tunedRows().size(), written.size());
+    for (int row : chart->tunedRows()) {
+      const QString id = QString::fromStdString(w.results()->at(row)->arch.id);
+      QVERIFY2(written.count(id), qPrintable(id));
+      QCOMPARE(*chart->tunedValue(row), written[id]);
+    }
+    QVERIFY(chart->legendEntries().contains("tuned"));
+    QVERIFY2(chart->premiseBanner()->summary().contains(
+                 QString("Tuned %1: entered the front").arg(tuning.value("candidates").toInt())),
+             qPrintable(chart->premiseBanner()->summary()));
   }
 
   void aNewerFormatOrAnotherProjectIsRefused() {

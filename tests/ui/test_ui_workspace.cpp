@@ -18,6 +18,7 @@
 #include <QPaintDevice>
 #include <QPaintEngine>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -44,6 +45,7 @@
 #include "ui/results/MetricBrushes.h"
 #include "ui/results/ParallelCoordinatesView.h"
 #include "ui/results/ParetoChart.h"
+#include "ui/results/PremiseBanner.h"
 #include "ui/results/TimeSeriesPanel.h"
 #include "ui/study/StudyResults.h"
 #include "ui/widgets/ZoomableGraphicsView.h"
@@ -162,9 +164,7 @@ class TextRecorder : public QPaintDevice {
 
 // The painted lines of `widget` that its clip or its rectangle cut (1 px of
 // slack for rounding).
-QStringList cutPaintedText(QWidget* widget) {
-  TextRecorder recorder(widget);
-  widget->render(&recorder);
+QStringList cutLines(const TextRecorder& recorder, const QWidget* widget) {
   QStringList cut;
   const QRectF inside = QRectF(widget->rect()).adjusted(-1, -1, 1, 1);
   for (const TextRecorder::Line& l : recorder.lines()) {
@@ -193,6 +193,31 @@ QStringList cutPaintedText(QWidget* widget) {
   return cut;
 }
 
+QStringList cutPaintedText(QWidget* widget) {
+  TextRecorder recorder(widget);
+  widget->render(&recorder);
+  return cutLines(recorder, widget);
+}
+
+// A QCustomPlot paints its buffered pixmaps; toPainter draws its layers
+// instead, each under the clip QCustomPlot gives it (a legend entry: its
+// cell), so a squeezed legend entry is cut there as on screen.
+struct PlotText {
+  QStringList painted;
+  QStringList cut;
+};
+PlotText plotText(QCustomPlot* plot) {
+  TextRecorder recorder(plot);
+  {
+    QCPPainter painter(&recorder);
+    plot->toPainter(&painter, plot->width(), plot->height());
+  }
+  PlotText out;
+  for (const TextRecorder::Line& l : recorder.lines()) out.painted << l.text;
+  out.cut = cutLines(recorder, plot);
+  return out;
+}
+
 }  // namespace
 
 class WorkspaceTest : public QObject {
@@ -202,7 +227,7 @@ class WorkspaceTest : public QObject {
   StudyResult study_;
   int a_ = -1, b_ = -1;
 
-  void open(MainWindow& w, int width = 1280, int height = 800) {
+  void open(MainWindow& w, int width = 1280, int height = 800, const StudyResult* study = nullptr) {
     w.setQuietErrors(true);
     w.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     w.document()->edit("tiny study", [&](Project& q) { q = project_; });
@@ -211,7 +236,7 @@ class WorkspaceTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.tabs()->setCurrentIndex(MainWindow::ResultsTab);
     w.results()->begin(project_);
-    w.results()->finish(study_);
+    w.results()->finish(study ? *study : study_);
     QTest::qWait(50);
   }
 
@@ -453,6 +478,68 @@ class WorkspaceTest : public QObject {
     QVERIFY(!view->brushText(last).isEmpty());
     const QStringList cut = cutPaintedText(view);
     QVERIFY2(cut.isEmpty(), qPrintable(cut.join('\n')));
+  }
+
+  // The Pareto panel at both sizes with every legend entry a tuned study
+  // has: each entry is painted whole in its cell, as are the chart's other
+  // texts, and the premise banner is a summary of two lines at most, the
+  // numbers in words, that unfolds its details on a click.
+  void theParetoLegendAndThePremiseBannerFitAt1280x800And1920x1080() {
+    StudyResult tuned = study_;
+    ArchitectureResult& r = tuned.architectures[static_cast<std::size_t>(a_)];
+    QVERIFY(r.objective);
+    ArchitectureTuning t;
+    t.labels = {"battery_heat_supply_C"};
+    t.nominal = {35};
+    t.tuned = {30};
+    t.nominalObjective = *r.objective;
+    t.tunedObjective = *r.objective * 0.9;
+    t.evaluations = 5;
+    t.stop = "budget spent";
+    r.tuning = t;
+    r.tunedPareto = true;
+    tuned.tuning.ran = true;
+    tuned.tuning.candidates = 1;
+    if (!r.pareto) tuned.tuning.entered = {r.arch.id};
+    const QStringList entries = {"architectures",      "Pareto front", "selected",   "compared",
+                                 "multi-metric front", "tuned",        "tuned front"};
+    for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+      const QString at = QString("%1x%2: ").arg(size.width()).arg(size.height());
+      MainWindow w;
+      open(w, size.width(), size.height(), &tuned);
+      w.workspace()->showPanel(w.paretoChart());
+      QTest::qWait(30);
+      QApplication::processEvents();
+      ParetoChart* chart = w.paretoChart();
+      QCOMPARE(chart->legendEntries(), entries);
+      const PlotText text = plotText(chart->plot());
+      QVERIFY2(text.cut.isEmpty(), qPrintable(at + text.cut.join('\n')));
+      for (const QString& entry : entries)
+        QVERIFY2(text.painted.contains(entry), qPrintable(at + entry + " not painted: " + text.painted.join('|')));
+      // The legend stays under the plot, in two rows at most.
+      QCPLegend* legend = chart->plot()->legend;
+      QVERIFY2(legend->rowCount() <= 2, qPrintable(at + QString::number(legend->rowCount())));
+      QVERIFY(legend->outerRect().top() >= chart->plot()->axisRect()->outerRect().bottom() - 1);
+
+      PremiseBanner* banner = chart->premiseBanner();
+      QVERIFY(!banner->isHidden());
+      const int line = banner->fontMetrics().lineSpacing();
+      QVERIFY2(
+          banner->height() <= 2 * line + 16,
+          qPrintable(at +
+                     QString("banner %1 px, line %2 px: %3").arg(banner->height()).arg(line).arg(banner->summary())));
+      QVERIFY(!banner->detailsShown());
+      QVERIFY2(QRegularExpression("\\d+ of \\d+ targets met by all").match(banner->summary()).hasMatch(),
+               qPrintable(banner->summary()));
+      QVERIFY2(banner->summary().contains("Tuned 1: entered the front"), qPrintable(banner->summary()));
+      const int folded = banner->height();
+      QTest::mouseClick(banner->detailsButton(), Qt::LeftButton);
+      QTRY_VERIFY(banner->detailsShown());
+      QTRY_VERIFY(banner->height() > folded);
+      QVERIFY(banner->details().contains("in its target at the end in"));
+      QTest::mouseClick(banner->detailsButton(), Qt::LeftButton);
+      QTRY_VERIFY(!banner->detailsShown());
+    }
   }
 
   // Every panel in front in turn at 1280 x 800: no label or button is

@@ -26,6 +26,8 @@ const ColumnInfo kColumns[] = {
     {"Multi-way", "Complexity with merged 3-/4-way valves counted once"},
     {"Lines", "Coolant lines"},
     {"Objective (lower is better)", "Performance objective: weighted energy and time to comfort (lower is better)"},
+    {"Tuned objective", "The objective at the control tuning found (docs/method.md#tuning); empty: not tuned"},
+    {"Gain", "Nominal minus tuned objective: how much tuning the control improved it"},
     {"Energy [kWh]", "Weighted total energy over all scenarios (compressor + pumps)"},
     {"t_heat [s]", "Weighted time to cabin comfort over the objective scenarios"},
     {"Battery rise [K]", "Weighted battery temperature rise over all scenarios"},
@@ -108,6 +110,12 @@ QVariant ArchitectureTableModel::data(const QModelIndex& index, int role) const 
       case Lines: return c.lines;
       case Sequence: return sequenceOf(*r);
       default: break;
+    }
+    if (column == TunedObjective || column == Gain) {
+      std::optional<double> v;
+      if (r->tuning && r->tuning->error.empty())
+        v = column == Gain ? r->tuning->nominalObjective - r->tuning->tunedObjective : r->tuning->tunedObjective;
+      return number(v, 3);
     }
     if (auto m = metricOfColumn(column)) {
       const int decimals = column == Objective ? 3 : column == HeatTime ? 0 : 2;

@@ -12,7 +12,8 @@ class MetricBrushes;
 class StudyResults;
 
 // Every architecture of the study with its complexity and metrics, one row
-// per StudyResults row. Qt::UserRole gives the number a column sorts by
+// per StudyResults row; a tuned study's candidates also have their tuned
+// objective and its gain over the nominal (docs/method.md#tuning). Qt::UserRole gives the number a column sorts by
 // (unknown values sort last).
 class ArchitectureTableModel : public QAbstractTableModel {
   Q_OBJECT
@@ -28,6 +29,8 @@ class ArchitectureTableModel : public QAbstractTableModel {
     MultiwayFactor,
     Lines,
     Objective,
+    TunedObjective,
+    Gain,
     Energy,
     HeatTime,
     BatteryRise,

@@ -71,6 +71,16 @@ ArchitectureTablePanel::ArchitectureTablePanel(StudyResults* results, Architectu
     showCompared();
   });
   connect(results_, &StudyResults::reset, this, [this] { showSelection(selection_->current()); });
+  // The tuning columns only for a tuned study: otherwise they are empty.
+  auto showTuning = [this] {
+    const StudyResult* study = results_->finalResult();
+    const bool tuned = study && study->tuning.ran;
+    table_->setColumnHidden(ArchitectureTableModel::TunedObjective, !tuned);
+    table_->setColumnHidden(ArchitectureTableModel::Gain, !tuned);
+  };
+  connect(results_, &StudyResults::reset, this, showTuning);
+  connect(results_, &StudyResults::finalized, this, showTuning);
+  showTuning();
 }
 
 bool ArchitectureTablePanel::eventFilter(QObject* watched, QEvent* event) {

@@ -18,7 +18,8 @@
 namespace tmsarch::ui {
 namespace {
 
-enum GraphIndex { kAll = 0, kFront = 1, kSelected = 2, kCompared = 3, kNdFront = 4 };
+enum GraphIndex { kAll = 0, kFront = 1, kSelected = 2, kCompared = 3, kNdFront = 4, kTuned = 5, kTunedFront = 6 };
+const QColor kTunedColour(0xc5, 0x1b, 0x7d);
 constexpr double kPickRadius_px = 10;
 constexpr double kMargin = 0.08;  // of the data span, on each side of each axis
 
@@ -41,6 +42,19 @@ QString betterSentence(StudyMetric x, StudyMetric y) {
   return (xHigh ? ParetoChart::tr("Higher is better on x, lower on y: the best architectures are %1")
                 : ParetoChart::tr("Lower is better on x, higher on y: the best architectures are %1"))
       .arg(corner);
+}
+
+// What tuning did to an architecture, for its hover text.
+QString tunedText(const ArchitectureResult& r) {
+  if (!r.tuning || !r.tuning->error.empty()) return {};
+  const ArchitectureTuning& t = *r.tuning;
+  QString text = ParetoChart::tr("; tuned objective %1 (nominal %2, gain %3)")
+                     .arg(t.tunedObjective, 0, 'g', 4)
+                     .arg(t.nominalObjective, 0, 'g', 4)
+                     .arg(t.nominalObjective - t.tunedObjective, 0, 'g', 3);
+  if (r.tunedPareto && !r.pareto) text += ParetoChart::tr(", entered the front by tuning");
+  if (!r.tunedPareto && r.pareto) text += ParetoChart::tr(", left the front after tuning");
+  return text;
 }
 
 }  // namespace
@@ -122,13 +136,23 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
   compared->setLineStyle(QCPGraph::lsNone);
   compared->setScatterStyle(
       QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(QColor(0x75, 0x3f, 0xa8), 2.5), Qt::NoBrush, 15));
-  compared->setName(tr("compared (Ctrl+click)"));
+  compared->setName(tr("compared"));
   auto* nd = plot_->addGraph();
   nd->setLineStyle(QCPGraph::lsNone);
   nd->setScatterStyle(
       QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(QColor(0xe6, 0x6b, 0x00), 1.8), Qt::NoBrush, 13));
-  nd->setName(tr("front over the chosen metrics"));
-  // The legend in a row of its own under the plot, so it never hides a point.
+  nd->setName(tr("multi-metric front"));
+  auto* tuned = plot_->addGraph();
+  tuned->setLineStyle(QCPGraph::lsNone);
+  tuned->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(kTunedColour, 1.8), Qt::NoBrush, 10));
+  tuned->setName(tr("tuned"));
+  auto* tunedFront = plot_->addGraph();
+  tunedFront->setLineStyle(QCPGraph::lsStepLeft);
+  tunedFront->setPen(QPen(kTunedColour, 1.5, Qt::DashLine));
+  tunedFront->setName(tr("tuned front"));
+  // The legend in rows of their own under the plot, so it never hides a
+  // point, with as many entries per row as fit (fitLegend): squeezed into
+  // one row at 1280 x 800, QCustomPlot cuts each entry's text.
   plot_->legend->setVisible(true);
   plot_->axisRect()->insetLayout()->take(plot_->legend);
   plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
@@ -156,6 +180,7 @@ ParetoChart::ParetoChart(StudyResults* results, ArchitectureSelection* selection
     rebuild();
   });
   showFrontAxes();
+  plot_->installEventFilter(this);
   connect(plot_, &QCustomPlot::mouseMove, this, &ParetoChart::mouseMoved);
   connect(plot_, &QCustomPlot::mousePress, this, &ParetoChart::mousePressed);
   connect(results_, &StudyResults::reset, this, &ParetoChart::rebuild);
@@ -242,6 +267,7 @@ void ParetoChart::rebuild() {
       if (const ArchitectureResult* r = results_->at(p.row); r && r->robustness && r->robustness->p5)
         marks.push_back({p.row, p.x, p.y, *r->robustness->p5, *r->robustness->p95, r->robustness->probability});
   robust_.show(marks);
+  showTuning(my == StudyMetric::Objective && mx != StudyMetric::Objective, mx == StudyMetric::ComplexityFactor);
   plot_->xAxis->setLabel(metricNameWithUnit(mx));
   plot_->yAxis->setLabel(metricNameWithUnit(my));
   better_->setText(betterSentence(mx, my));
@@ -276,8 +302,13 @@ void ParetoChart::fitToData() {
   auto [yLo, yHi] =
       std::minmax_element(points_.begin(), points_.end(), [](const Point& a, const Point& b) { return a.y < b.y; });
   fit(plot_->xAxis, xLo->x, xHi->x);
-  // The robust front's bars are data too: the axis holds them whole.
+  // The robust front's bars and the tuned points are data too: the axis
+  // holds them whole.
   double lo = yLo->y, hi = yHi->y;
+  for (const TunedPoint& t : tuned_) {
+    lo = std::min(lo, t.y);
+    hi = std::max(hi, t.y);
+  }
   for (const Point& p : points_)
     if (const auto bar = robust_.barRange(p.row)) {
       lo = std::min(lo, bar->first);
@@ -347,6 +378,13 @@ int ParetoChart::rowNear(const QPointF& pixel) const {
       best = p.row;
     }
   }
+  for (const TunedPoint& t : tuned_) {
+    const QPointF at(plot_->xAxis->coordToPixel(t.x), plot_->yAxis->coordToPixel(t.y));
+    if (const double d = QLineF(at, pixel).length(); d < bestDistance) {
+      bestDistance = d;
+      best = t.row;
+    }
+  }
   return best;
 }
 
@@ -365,7 +403,8 @@ void ParetoChart::mouseMoved(QMouseEvent* event) {
                            .arg(yChoice_->currentText())
                            .arg(results_->metric(row, my).value_or(0), 0, 'g', 4)
                            .arg(r->pareto ? tr(" (Pareto)") : QString()) +
-                       (r->robustness ? tr(", P(Pareto) = %1").arg(r->robustness->probability, 0, 'f', 2) : QString());
+                       (r->robustness ? tr(", P(Pareto) = %1").arg(r->robustness->probability, 0, 'f', 2) : QString()) +
+                       tunedText(*r);
   hover_->setText(text);
   QToolTip::showText(plot_->mapToGlobal(event->position().toPoint()), text, plot_);
 }
@@ -380,6 +419,118 @@ void ParetoChart::mousePressed(QMouseEvent* event) {
     selection_->setCompare(row == selection_->compare() ? -1 : row);
   else
     selection_->setCurrent(row);
+}
+
+// The tuned objective of each tuned architecture beside its nominal point,
+// joined to it by a line, and the front they make with every other
+// architecture at its nominal objective (StudyResult's tunedPareto).
+void ParetoChart::showTuning(bool objectiveAxis, bool overComplexity) {
+  for (QCPItemLine* link : tunedLinks_) plot_->removeItem(link);
+  tunedLinks_.clear();
+  tuned_.clear();
+  if (objectiveAxis)
+    for (const Point& p : points_)
+      if (const ArchitectureResult* r = results_->at(p.row); r && r->tuning && r->tuning->error.empty())
+        tuned_.push_back({p.row, p.x, r->tuning->tunedObjective, r->tunedPareto});
+  QVector<double> tx, ty;
+  for (const TunedPoint& t : tuned_) {
+    tx << t.x;
+    ty << t.y;
+    const auto nominal = std::find_if(points_.begin(), points_.end(), [&](const Point& p) { return p.row == t.row; });
+    auto* link = new QCPItemLine(plot_);
+    link->setPen(QPen(kTunedColour, 1));
+    link->start->setCoords(nominal->x, nominal->y);
+    link->end->setCoords(t.x, t.y);
+    link->setSelectable(false);
+    tunedLinks_.push_back(link);
+  }
+  plot_->graph(kTuned)->setData(tx, ty, true);
+  // The tuned front as the nominal one is drawn: its members by complexity.
+  std::vector<std::pair<double, double>> front;
+  if (objectiveAxis && overComplexity && !tuned_.empty())
+    for (const Point& p : points_)
+      if (const ArchitectureResult* r = results_->at(p.row); r && r->tunedPareto) {
+        const auto t = std::find_if(tuned_.begin(), tuned_.end(), [&](const TunedPoint& q) { return q.row == p.row; });
+        front.emplace_back(p.x, t != tuned_.end() ? t->y : p.y);
+      }
+  std::sort(front.begin(), front.end());
+  QVector<double> fx, fy;
+  for (const auto& [x, y] : front) {
+    fx << x;
+    fy << y;
+  }
+  plot_->graph(kTunedFront)->setData(fx, fy, true);
+  // Their legend entries only in a tuned study.
+  for (int g : {kTuned, kTunedFront}) {
+    plot_->graph(g)->removeFromLegend();
+    if (!tuned_.empty() && (g == kTuned || !front.empty())) plot_->graph(g)->addToLegend();
+  }
+  fitLegend();
+}
+
+std::vector<int> ParetoChart::tunedRows() const {
+  std::vector<int> rows;
+  for (const TunedPoint& t : tuned_) rows.push_back(t.row);
+  return rows;
+}
+
+std::optional<QPointF> ParetoChart::tunedPointPixel(int row) const {
+  for (const TunedPoint& t : tuned_)
+    if (t.row == row) return QPointF(plot_->xAxis->coordToPixel(t.x), plot_->yAxis->coordToPixel(t.y));
+  return std::nullopt;
+}
+
+std::optional<double> ParetoChart::tunedValue(int row) const {
+  for (const TunedPoint& t : tuned_)
+    if (t.row == row) return t.y;
+  return std::nullopt;
+}
+
+std::vector<int> ParetoChart::tunedFrontRows() const {
+  std::vector<int> rows;
+  if (plot_->graph(kTunedFront)->dataCount() == 0) return rows;
+  for (const Point& p : points_)
+    if (const ArchitectureResult* r = results_->at(p.row); r && r->tunedPareto) rows.push_back(p.row);
+  return rows;
+}
+
+QStringList ParetoChart::legendEntries() const {
+  QStringList names;
+  for (int i = 0; i < plot_->legend->itemCount(); ++i)
+    if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot_->legend->item(i))) names << item->plottable()->name();
+  return names;
+}
+
+void ParetoChart::fitLegend() {
+  QCPLegend* legend = plot_->legend;
+  // The grid's cells, the empty ones of a last row that is not full too.
+  std::vector<int> widths;
+  for (int i = 0; i < legend->itemCount(); ++i)
+    if (QCPAbstractLegendItem* item = legend->item(i)) widths.push_back(item->minimumOuterSizeHint().width());
+  const int n = static_cast<int>(widths.size());
+  if (n == 0) return;
+  const QMargins outer = plot_->plotLayout()->margins(), inner = legend->margins();
+  const int room = plot_->width() - outer.left() - outer.right() - inner.left() - inner.right();
+  // The most columns whose widest entries fit side by side; entry i sits in
+  // column i % columns when the legend fills columns first.
+  int columns = 1;
+  for (int k = n; k > 1 && columns == 1; --k) {
+    int total = (k - 1) * legend->columnSpacing();
+    for (int c = 0; c < k; ++c) {
+      int widest = 0;
+      for (int i = c; i < n; i += k) widest = std::max(widest, widths[static_cast<std::size_t>(i)]);
+      total += widest;
+    }
+    if (total <= room) columns = k;
+  }
+  legend->setWrap(columns);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+}
+
+bool ParetoChart::eventFilter(QObject* watched, QEvent* event) {
+  // Before the plot lays itself out at its new size.
+  if (watched == plot_ && event->type() == QEvent::Resize) fitLegend();
+  return QWidget::eventFilter(watched, event);
 }
 
 }  // namespace tmsarch::ui

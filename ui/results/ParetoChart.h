@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QPointF>
+#include <QStringList>
 #include <QWidget>
 #include <functional>
 #include <vector>
@@ -14,6 +15,7 @@ class QCPTextElement;
 class QLabel;
 class QMouseEvent;
 class QPushButton;
+class QCPItemLine;
 
 namespace tmsarch::ui {
 
@@ -30,6 +32,9 @@ class StudyResults;
 // two values; clicking it makes it the current architecture everywhere; the
 // current architecture chosen elsewhere is ringed in red. A study with a
 // robust front adds its error bars and opacities (ParetoRobustnessOverlay).
+// A tuned study (docs/method.md#tuning) adds, when the vertical axis is the
+// objective, each tuned architecture's tuned objective as a triangle joined
+// to its nominal point, and, over complexity factor, the tuned front.
 class ParetoChart : public QWidget {
   Q_OBJECT
  public:
@@ -57,6 +62,14 @@ class ParetoChart : public QWidget {
   std::optional<QPointF> pointPixel(int row) const;
   std::vector<int> plottedRows() const;
   std::vector<int> frontRows() const;
+  // Tuned architectures with a tuned point (vertical axis: the objective),
+  // the point's widget pixel and value, and the rows on the tuned front.
+  std::vector<int> tunedRows() const;
+  std::optional<QPointF> tunedPointPixel(int row) const;
+  std::optional<double> tunedValue(int row) const;
+  std::vector<int> tunedFrontRows() const;
+  // The legend's entries and where each is drawn, in plot pixels.
+  QStringList legendEntries() const;
   int highlightedRow() const { return highlighted_; }
   QString hoverText() const;
   QString betterText() const;  // the note above the plot on which way is better
@@ -69,12 +82,21 @@ class ParetoChart : public QWidget {
   int rowNear(const QPointF& pixel) const;
   void mouseMoved(QMouseEvent* event);
   void mousePressed(QMouseEvent* event);
+  void showTuning(bool objectiveAxis, bool overComplexity);
+  // As many legend entries per row as the plot's width holds.
+  void fitLegend();
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
   struct Point {
     int row;
     double x, y;
     bool front;
     bool ndFront;
+  };
+  struct TunedPoint {
+    int row;
+    double x, y;
+    bool front;
   };
   void showFrontAxes();
 
@@ -90,6 +112,8 @@ class ParetoChart : public QWidget {
   QPushButton* frontAxesButton_;
   ChosenFront* chosenFront_;
   std::vector<Point> points_;
+  std::vector<TunedPoint> tuned_;
+  std::vector<QCPItemLine*> tunedLinks_;
   ParetoRobustnessOverlay robust_;
   int highlighted_ = -1;
   std::function<bool(int)> shown_;
