@@ -5,6 +5,7 @@
 // greys closed valves; a running study cancels promptly; reports export.
 #include <qcustomplot.h>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -14,10 +15,12 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QUndoStack>
 #include <algorithm>
 
 #include "tests/ui/UiTestSupport.h"
@@ -33,6 +36,7 @@
 #include "ui/study/StudyProgressPanel.h"
 #include "ui/study/StudyResults.h"
 #include "ui/study/StudyRunner.h"
+#include "ui/study/StudySettingsForm.h"
 
 using namespace tmsarch;
 using namespace tmsarch::ui;
@@ -369,6 +373,92 @@ class StudyTest : public QObject {
     QFile p(pdf);
     QVERIFY(p.open(QIODevice::ReadOnly));
     QCOMPARE(p.read(5), QByteArray("%PDF-"));
+  }
+
+  // Tuning from the Study tab (docs/method.md#tuning): the checkbox, the
+  // budget and the ranks are each one undoable edit of the project's
+  // "tuning"; a tiny study run with it ticked has tuned results in the
+  // window and the progress panel names each tuned architecture. Without
+  // a tunable quantity the checkbox is off and says why.
+  void tickingTuneRunsATunedStudyShownInTheWindow() {
+    MainWindow w;
+    w.setQuietErrors(true);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Project p = test::tinyStudyProject(3, 30);
+    const TunableQuantity heat{TunableKind::BatteryHeatSupply, 0, "", 25, 40, std::nullopt};
+    p.tuning.quantities = {heat};
+    p.tuning.ranksBeyondFront = 0;
+    useProject(w, p);
+    w.tabs()->setCurrentIndex(MainWindow::StudyTab);
+    StudySettingsForm* form = w.studySettings();
+    QCheckBox* tune = form->tuneEdit();
+    QTRY_VERIFY(tune->isVisible());
+    QVERIFY(tune->isEnabled());
+    QVERIFY(!tune->isChecked());
+    QUndoStack* undo = w.document()->undoStack();
+    const int before = undo->count();
+    QTest::mouseClick(tune, Qt::LeftButton, Qt::NoModifier, QPoint(6, tune->height() / 2));
+    QVERIFY(tune->isChecked());
+    QVERIFY(w.document()->project().tuning.enabled);
+    QCOMPARE(undo->count(), before + 1);
+    undo->undo();
+    QVERIFY(!w.document()->project().tuning.enabled);
+    QVERIFY(!tune->isChecked());
+    undo->redo();
+    QVERIFY(tune->isChecked());
+    // The budget typed in: one edit on Return.
+    QSpinBox* budget = form->tuningBudgetEdit();
+    QTest::mouseClick(budget, Qt::LeftButton);
+    QTest::keyClick(budget, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(budget, "3");
+    QTest::keyClick(budget, Qt::Key_Return);
+    QCOMPARE(w.document()->project().tuning.budget, 3);
+    QCOMPARE(undo->count(), before + 2);
+    QCOMPARE(form->tuningRanksEdit()->value(), 0);
+
+    QSignalSpy finished(w.runner(), &StudyRunner::finished);
+    QVERIFY(w.runStudy());
+    QVERIFY(finished.wait(120000));
+    const auto result = finished.takeFirst().at(0).value<std::shared_ptr<const StudyResult>>();
+    QVERIFY(!result->cancelled);
+    QVERIFY(result->tuning.ran);
+    QCOMPARE(result->tuning.settings.budget, 3);
+    QVERIFY(result->tuning.candidates > 0);
+    // Every candidate named on the tune stage's bar, the last one's outcome beside it.
+    QProgressBar* bar = w.progressPanel()->bar("tune");
+    QVERIFY(bar);
+    QCOMPARE(bar->maximum(), result->tuning.candidates);
+    QCOMPARE(bar->value(), result->tuning.candidates);
+    QVERIFY2(QRegularExpression("^arch-\\d+: (objective .* in \\d+ evaluations, .*|.+)$")
+                 .match(w.progressPanel()->detail("tune"))
+                 .hasMatch(),
+             qPrintable(w.progressPanel()->detail("tune")));
+    QStringList titles;
+    for (QLabel* label : w.progressPanel()->findChildren<QLabel*>()) titles << label->text();
+    QVERIFY2(titles.contains("Tune"), qPrintable(titles.join("|")));
+    // In the window: the chart's tuned points are the study's tuned objectives.
+    std::vector<int> tuned;
+    for (int r = 0; r < w.results()->count(); ++r)
+      if (const auto& t = w.results()->at(r)->tuning; t && t->error.empty()) tuned.push_back(r);
+    QVERIFY(!tuned.empty());
+    QCOMPARE(w.paretoChart()->tunedRows(), tuned);
+    for (int r : tuned) {
+      const ArchitectureTuning& t = *result->architectures[static_cast<std::size_t>(r)].tuning;
+      QCOMPARE(*w.paretoChart()->tunedValue(r), t.tunedObjective);
+      QVERIFY(t.tunedObjective <= t.nominalObjective);
+      QCOMPARE(t.labels, std::vector<std::string>{"battery_heat_supply_C"});
+      QVERIFY(t.evaluations >= 1 && t.evaluations <= 3);
+    }
+    QVERIFY(!w.architectureTable()->table()->isColumnHidden(ArchitectureTableModel::TunedObjective));
+
+    // No tunable quantity: nothing to tick, and the form says what to add.
+    w.document()->edit("no quantities", [](Project& q) { q.tuning.quantities.clear(); });
+    QVERIFY(!tune->isEnabled());
+    QVERIFY(!form->tuningBudgetEdit()->isEnabled());
+    QVERIFY2(form->tuningNote().contains("declares no tunable quantity"), qPrintable(form->tuningNote()));
+    QCOMPARE(tune->toolTip(), form->tuningNote());
   }
 
   void cancelStopsARunningStudyPromptly() {

@@ -19,6 +19,7 @@ QString stageTitle(const QString& stage) {
   if (stage == QLatin1String("simulate")) return QObject::tr("Simulate");
   if (stage == QLatin1String("pareto")) return QObject::tr("Pareto");
   if (stage == QLatin1String("robust")) return QObject::tr("Robust front");
+  if (stage == QLatin1String("tune")) return QObject::tr("Tune");
   return stage;
 }
 
@@ -101,8 +102,8 @@ void StudyProgressPanel::setStageProgress(const QString& rawStage, qint64 done, 
     bar->setRange(0, 0);  // unknown total: busy indicator
   }
   details_[stage]->setText(detail);
-  const bool simulating =
-      stage == QLatin1String("screen") || stage == QLatin1String("simulate") || stage == QLatin1String("robust");
+  const bool simulating = stage == QLatin1String("screen") || stage == QLatin1String("simulate") ||
+                          stage == QLatin1String("robust") || stage == QLatin1String("tune");
   if (simulating && running_ && total > 0) {
     // Each simulating stage has its own pace (the robust front runs only the
     // objective scenarios): a new one is timed from its own start.
@@ -163,6 +164,7 @@ void StudyProgressPanel::updateTime() {
     // The screen is followed by the full suite of its best: its time left is
     // its own, and says so.
     if (timedStage_ == QLatin1String("robust")) remaining += tr(" in the robust front");
+    if (timedStage_ == QLatin1String("tune")) remaining += tr(" in the tuning");
     if (timedStage_ == QLatin1String("screen")) remaining += tr(" in the screening");
   }
   time_->setText(tr("Elapsed %1 — %2").arg(elapsed, remaining));
@@ -179,6 +181,11 @@ void StudyProgressPanel::setStatus(const QString& text) {
 QProgressBar* StudyProgressPanel::bar(const QString& stage) const {
   auto it = bars_.find(canonicalStage(stage));
   return it == bars_.end() ? nullptr : it->second;
+}
+
+QString StudyProgressPanel::detail(const QString& stage) const {
+  auto it = details_.find(canonicalStage(stage));
+  return it == details_.end() ? QString() : it->second->text();
 }
 
 QString StudyProgressPanel::status() const {

@@ -14,7 +14,9 @@ class QTimer;
 namespace tmsarch::ui {
 
 // One progress bar per pipeline stage (enumerate, valves + verify,
-// simulate, Pareto) with counts and the item being worked on, and the
+// simulate, Pareto, and the robust front and tuning when a study has them)
+// with counts and the item being worked on (tuning: the architecture just
+// tuned and its gain), and the
 // cancel button, the time a running study has taken and an estimate of the
 // time it still needs (from the pace of the simulation, most of its work).
 class StudyProgressPanel : public QWidget {
@@ -27,6 +29,7 @@ class StudyProgressPanel : public QWidget {
   void setRunning(bool running);
   void setStatus(const QString& text);
   QProgressBar* bar(const QString& stage) const;  // nullptr for a stage never seen
+  QString detail(const QString& stage) const;     // the item a stage last reported
   QPushButton* cancelButton() const { return cancel_; }
   // "Show Results", offered when a study has finished with results.
   QPushButton* showResultsButton() const { return showResults_; }
@@ -53,7 +56,7 @@ class StudyProgressPanel : public QWidget {
   QTimer* tick_;
   QElapsedTimer clock_;
   bool running_ = false;
-  // The simulating stage being timed (screen, simulate or the robust front:
+  // The simulating stage being timed (screen, simulate, the robust front or tuning:
   // nearly all of a study's time), when it reported first, how far it is.
   QString timedStage_;
   qint64 simulateStart_ms_ = -1;

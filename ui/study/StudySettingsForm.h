@@ -7,6 +7,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QSpinBox;
 
 namespace tmsarch::ui {
@@ -17,7 +18,9 @@ class ProjectDocument;
 // The study settings of the project (docs/method.md#enumeration, docs/method.md#files): sampled sequences,
 // seed, branching policy, exhaustive search, threads and the robust front's
 // parameter samples, seed and relative spreads (docs/method.md#robust-front),
-// and the objective (docs/method.md#objective).
+// whether the front and the ranks after it are tuned, with the budget and
+// the ranks (docs/method.md#tuning), and the objective
+// (docs/method.md#objective).
 class StudySettingsForm : public QWidget {
   Q_OBJECT
  public:
@@ -26,6 +29,11 @@ class StudySettingsForm : public QWidget {
   // One field per spread, in the order of schema::kSpreadFields, in percent.
   const std::vector<QDoubleSpinBox*>& spreadEdits() const { return spreads_; }
   ObjectiveEditor* objectiveEditor() const { return objective_; }
+  QCheckBox* tuneEdit() const { return tune_; }
+  QSpinBox* tuningBudgetEdit() const { return tuningBudget_; }
+  QSpinBox* tuningRanksEdit() const { return tuningRanks_; }
+  // Why tuning cannot be asked for (no tunable quantity); empty otherwise.
+  QString tuningNote() const;
 
  private:
   void refresh();
@@ -40,6 +48,10 @@ class StudySettingsForm : public QWidget {
   QSpinBox* uncertaintySamples_;
   QSpinBox* uncertaintySeed_;
   std::vector<QDoubleSpinBox*> spreads_;
+  QCheckBox* tune_;
+  QSpinBox* tuningBudget_;
+  QSpinBox* tuningRanks_;
+  QLabel* tuningNote_;
   ObjectiveEditor* objective_ = nullptr;
 };
 
