@@ -374,7 +374,8 @@ class EditingTest : public QObject {
     });
     QTest::keyClick(&w, Qt::Key_F1);
     for (const char* word : {"Modes", "Components", "Scenarios", "Study", "Results", "LCC", "CHL", "DT", "RAD",
-                             "liquid-cooled condenser", "chiller", "radiator", "Mode", "Group", "Driving pump"})
+                             "liquid-cooled condenser", "chiller", "radiator", "Mode", "Group", "Driving pump",
+                             "Tune the front and the next ranks", "tuned objective", "entered or left the front"})
       QVERIFY2(guide.contains(QLatin1String(word)), word);
     QVERIFY(versionText().startsWith("tmsarch "));
     QVERIFY(versionText().contains(QRegularExpression("\\d+\\.\\d+\\.\\d+")));
