@@ -88,6 +88,40 @@ ScenarioResult notRun(const Scenario& scenario, const std::string& why) {
   return r;
 }
 
+// The scenarios `which` of one architecture for their metrics only, as the
+// robust samples and the tuning evaluations need them. A scenario that
+// cannot run (no plant, whose reason is `plantError`; no cycle; a
+// cancelled study; a failed simulation) says why in its result instead of
+// failing the pass.
+std::vector<ScenarioResult> simulateForMetrics(const StudyStages& stages, const Project& project,
+                                               const Architecture& arch, const PlantNetwork* plant,
+                                               const std::string& plantError, const std::vector<std::size_t>& which,
+                                               const std::vector<CycleSource>& cycles,
+                                               const std::vector<int>& sourceOfScenario, const CancelFlag* cancel) {
+  std::vector<ScenarioResult> runs;
+  for (std::size_t s : which) {
+    const Scenario& scenario = project.scenarios[s];
+    const CycleSource& source = cycles[sourceOfScenario[s]];
+    ScenarioResult result;
+    if (cancelled(cancel)) {
+      result = notRun(scenario, "not run: the study was cancelled");
+    } else if (!plant || !source.error.empty()) {
+      result = notRun(scenario, !plant ? plantError : source.error);
+    } else {
+      try {
+        result = stages.simulate(project, arch, *plant, scenario, *source.cycle, cancel);
+      } catch (const std::exception& e) {
+        result = notRun(scenario, "simulation failed: " + describe(e));
+      }
+      result.scenario = scenario.name;
+      result.kind = scenario.kind;
+      result.series = {};  // only the metrics enter the objective
+    }
+    runs.push_back(std::move(result));
+  }
+  return runs;
+}
+
 // Serialises progress and result callbacks so that callers need no locking.
 class Reporter {
  public:
@@ -405,7 +439,6 @@ void runRobustFront(const StudyStages& stages, const Project& project, StudyResu
   SimulateArchitecture simulateOne = [&](std::size_t task) {
     const Project& sampled = perturbed[task / archCount];
     const Architecture& arch = study.architectures[task % archCount].arch;
-    std::vector<ScenarioResult> runs;
     std::unique_ptr<PlantNetwork> plant;
     std::string plantError;
     try {
@@ -413,26 +446,8 @@ void runRobustFront(const StudyStages& stages, const Project& project, StudyResu
     } catch (const std::exception& e) {
       plantError = "plant building failed: " + describe(e);
     }
-    for (std::size_t s : which) {
-      const Scenario& scenario = sampled.scenarios[s];
-      const CycleSource& source = cycles[sourceOfScenario[s]];
-      ScenarioResult result;
-      if (cancelled(cancel)) {
-        result = notRun(scenario, "not run: the study was cancelled");
-      } else if (!plantError.empty() || !source.error.empty()) {
-        result = notRun(scenario, plantError.empty() ? source.error : plantError);
-      } else {
-        try {
-          result = stages.simulate(sampled, arch, *plant, scenario, *source.cycle, cancel);
-        } catch (const std::exception& e) {
-          result = notRun(scenario, "simulation failed: " + describe(e));
-        }
-        result.scenario = scenario.name;
-        result.kind = scenario.kind;
-        result.series = {};  // only the metrics enter the objective
-      }
-      runs.push_back(std::move(result));
-    }
+    std::vector<ScenarioResult> runs =
+        simulateForMetrics(stages, sampled, arch, plant.get(), plantError, which, cycles, sourceOfScenario, cancel);
     reporter.progress("robust", ++simulated, taskCount, arch.id);
     return runs;
   };
@@ -528,31 +543,10 @@ void runTuningStage(const StudyStages& stages, const Project& project, StudyResu
     } catch (const std::exception&) {
     }
     TuningEvaluation evaluate = [&](const std::vector<double>& x) {
-      std::vector<ScenarioResult> runs;
       Project atX = tuned;
       PlantNetwork plantAtX = *plant;
       applyTunedValues(problems[a].quantities, x, atX, plantAtX);
-      for (std::size_t s : which) {
-        const Scenario& scenario = atX.scenarios[s];
-        const CycleSource& source = cycles[sourceOfScenario[s]];
-        ScenarioResult result;
-        if (cancelled(cancel)) {
-          result = notRun(scenario, "not run: the study was cancelled");
-        } else if (!source.error.empty()) {
-          result = notRun(scenario, source.error);
-        } else {
-          try {
-            result = stages.simulate(atX, r.arch, plantAtX, scenario, *source.cycle, cancel);
-          } catch (const std::exception& e) {
-            result = notRun(scenario, "simulation failed: " + describe(e));
-          }
-          result.scenario = scenario.name;
-          result.kind = scenario.kind;
-          result.series = {};  // only the metrics enter the objective
-        }
-        runs.push_back(std::move(result));
-      }
-      return runs;
+      return simulateForMetrics(stages, atX, r.arch, &plantAtX, {}, which, cycles, sourceOfScenario, cancel);
     };
     if (!plant) return std::vector<ScenarioResult>{};
     return tuneArchitecture(problems[a], evaluate).evaluations;
