@@ -520,32 +520,42 @@ std::vector<std::string> csvFields(std::string_view line) {
   return out;
 }
 
-void readTimeSeries(StudyResult& study, const fs::path& root, int threads) {
+void readTimeSeries(StudyResult& study, const fs::path& root, const StudyDirectoryOptions& options) {
   const fs::path dir = root / "timeseries";
   std::vector<std::pair<ScenarioResult*, fs::path>> files;
   for (ArchitectureResult& r : study.architectures)
     for (ScenarioResult& s : r.scenarios) files.emplace_back(&s, dir / timeSeriesFileName(r.arch.id, s.scenario));
+  const auto total = static_cast<std::int64_t>(files.size()) + 1;
+  if (options.progress) options.progress(1, total);
   // A study run with --timeseries none writes no series at all; a directory
   // with some series but not all is incomplete.
   bool any = false;
   for (const auto& [s, path] : files) any = any || fs::is_regular_file(path);
-  if (!any) return;
+  if (!any) {
+    if (options.progress) options.progress(total, total);
+    return;
+  }
   for (const auto& [s, path] : files)
     if (s->ok && !fs::is_regular_file(path))
       refuse(path.string(), "", "the time series of " + s->scenario + " is missing", kRerun);
+  std::int64_t done = 1;
   std::mutex mutex;
   std::exception_ptr failure;
   parallelFor(
-      files.size(), threads,
+      files.size(), options.threads,
       [&](std::size_t i) {
         try {
-          if (!fs::is_regular_file(files[i].second)) return;
-          files[i].first->series =
-              parseTimeSeriesCsv(readFile(files[i].second.string(), "time series"), files[i].second.string());
+          if (fs::is_regular_file(files[i].second))
+            files[i].first->series =
+                parseTimeSeriesCsv(readFile(files[i].second.string(), "time series"), files[i].second.string());
         } catch (...) {
           std::lock_guard lock(mutex);
           if (!failure) failure = std::current_exception();
         }
+        // Files end on several workers: counted and reported under one
+        // lock, so that the reports arrive in increasing order.
+        std::lock_guard lock(mutex);
+        if (options.progress) options.progress(++done, total);
       },
       nullptr);
   if (failure) std::rethrow_exception(failure);
@@ -718,7 +728,10 @@ LoadedStudy readStudyDirectory(const std::string& dir, const StudyDirectoryOptio
   if (const json* tuning = f.optionalMember(results, "tuning"); tuning && !tuning->is_null())
     readTuning(f, *tuning, study, file);
 
-  if (options.timeSeries) readTimeSeries(study, root, options.threads);
+  if (options.timeSeries)
+    readTimeSeries(study, root, options);
+  else if (options.progress)
+    options.progress(1, 1);
   return out;
 }
 

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
+
 #include <string>
 
 #include "core/model/Project.h"
@@ -19,6 +22,11 @@ struct LoadedStudy {
 struct StudyDirectoryOptions {
   bool timeSeries = true;  // also read timeseries/*.csv (most of the bytes)
   int threads = 1;         // workers parsing the time series
+  // Steps for a progress bar, reported in increasing order from one thread
+  // at a time: the results, project and architecture files are the first
+  // step, then every time-series file parsed is one (with no series to
+  // read, the first step is the whole).
+  std::function<void(std::int64_t done, std::int64_t total)> progress;
 };
 
 // The results.json format this version reads and writes (run.json's,

@@ -196,6 +196,27 @@ TEST_F(StudyDirectoryReading, WithoutTimeSeriesReadsOnlyTheMetrics) {
   EXPECT_EQ(back.study.architectures[0].scenarios[0].energy_kWh, 0.5);
 }
 
+// The progress of a read: the results files are step 1, then each series
+// file one, in increasing order up to the total, with two workers; without
+// series the first step is the whole.
+TEST_F(StudyDirectoryReading, ReportsOneStepForTheResultsAndOneForEverySeriesFile) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> steps;
+  StudyDirectoryOptions options;
+  options.threads = 2;
+  options.progress = [&](std::int64_t done, std::int64_t total) { steps.emplace_back(done, total); };
+  const LoadedStudy back = readStudyDirectory(dir_.string(), options);
+  std::int64_t runs = 0;
+  for (const ArchitectureResult& r : back.study.architectures) runs += static_cast<std::int64_t>(r.scenarios.size());
+  ASSERT_GT(runs, 2);
+  ASSERT_EQ(static_cast<std::int64_t>(steps.size()), runs + 1);
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    EXPECT_EQ(steps[i], std::make_pair(static_cast<std::int64_t>(i) + 1, runs + 1));
+  steps.clear();
+  options.timeSeries = false;
+  readStudyDirectory(dir_.string(), options);
+  EXPECT_EQ(steps, (std::vector<std::pair<std::int64_t, std::int64_t>>{{1, 1}}));
+}
+
 TEST_F(StudyDirectoryReading, ReadsBackTheStagesOfAScreenedStudy) {
   study_.settings.screen = 1;
   study_.architectures[0].stage = StudyStage::Full;
