@@ -168,16 +168,19 @@ class Cycle {
   double evaporatorHeat(double te) const { return ge_ * (tei_ - te); }
 
   // Compressor input per unit chiller heat at (te, tc): electric work per kg
-  // over the refrigeration effect h_g(T_e) - h_f(T_c).
-  double workRatio(const r1234yf::SaturationLogs& e, double te, double tc) const {
-    // One property look-up serves both the liquid enthalpy and, above the
-    // lift guard (the usual case), the condensing pressure.
-    const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
+  // over the refrigeration effect h_g(T_e) - h_f(T_c). e and c are the
+  // saturation states at te and tc: one look-up at tc serves both the liquid
+  // enthalpy and, above the lift guard (the usual case), the condensing
+  // pressure.
+  double workRatio(const r1234yf::SaturationLogs& e, const r1234yf::SaturationLogs& c, double te, double tc) const {
     const double effect = e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg;
     const double tcWork = te + lift_;
     const double w = tc >= tcWork ? work(p_, lnBest_, e, c, te, tc).workPerKg
                                   : work(p_, lnBest_, e, r1234yf::saturationLogs(tcWork), te, tcWork).workPerKg;
     return w / effect;
+  }
+  double workRatio(const r1234yf::SaturationLogs& e, double te, double tc) const {
+    return workRatio(e, r1234yf::saturationLogs(tc), te, tc);
   }
 
   // Whether the condenser can balance at te: the smallest condenser
@@ -216,27 +219,15 @@ class Cycle {
 
   // The two balances at once, sharing their property look-ups: the chiller
   // heat minus what the compressor at speed share `share` moves, and the
-  // condenser residual (excess()); both zero at a speed-limited point. The
-  // same formulas as compression() and workRatio(), so the root is the one
-  // the bracketed searches find.
+  // condenser residual (excess()); both zero at a speed-limited point.
   struct Residuals {
     double capacity, condenser;
   };
   Residuals residuals(double te, double tc, double share) const {
     const r1234yf::SaturationLogs e = r1234yf::saturationLogs(te);
     const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
-    const double effect = e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg;
-    const double tcWork = te + lift_;
-    const double w = (tc >= tcWork ? work(p_, lnBest_, e, c, te, tc)
-                                   : work(p_, lnBest_, e, r1234yf::saturationLogs(tcWork), te, tcWork))
-                         .workPerKg /
-                     effect;
-    const double ratio = std::exp(c.lnPressure_Pa - e.lnPressure_Pa);
-    const double etaV =
-        std::clamp(p_.volumetric_efficiency_nominal - p_.volumetric_efficiency_slope * (ratio - 1), 0.3, 1.0);
-    const double massFlow = etaV * std::exp(e.lnVapourDensity_kg_per_m3) * sweptAtFullSpeed_m3_per_s_;
-    const double qe = evaporatorHeat(te);
-    return {qe - share * massFlow * effect, qe * (1 + w) - gc_ * (tc - tci_)};
+    const Compression k = compression(e, c);
+    return {evaporatorHeat(te) - share * k.massFlowPerShare * k.refrigerationEffect, excess(e, c, te, tc)};
   }
 
   // The speed-limited point near (te0, tc0) by Newton's method on both
@@ -271,20 +262,24 @@ class Cycle {
   struct Compression {
     double massFlowPerShare, refrigerationEffect;
   };
-  Compression compression(double te, double tc) const {
-    const r1234yf::SaturationLogs e = r1234yf::saturationLogs(te);
-    const r1234yf::SaturationLogs c = r1234yf::saturationLogs(tc);
+  Compression compression(const r1234yf::SaturationLogs& e, const r1234yf::SaturationLogs& c) const {
     const double ratio = std::exp(c.lnPressure_Pa - e.lnPressure_Pa);
     const double etaV =
         std::clamp(p_.volumetric_efficiency_nominal - p_.volumetric_efficiency_slope * (ratio - 1), 0.3, 1.0);
     const double density = std::exp(e.lnVapourDensity_kg_per_m3);
     return {etaV * density * sweptAtFullSpeed_m3_per_s_, e.vapourEnthalpy_J_per_kg - c.liquidEnthalpy_J_per_kg};
   }
+  Compression compression(double te, double tc) const {
+    return compression(r1234yf::saturationLogs(te), r1234yf::saturationLogs(tc));
+  }
 
  private:
-  double excess(const r1234yf::SaturationLogs& e, double te, double tc) const {
+  double excess(const r1234yf::SaturationLogs& e, const r1234yf::SaturationLogs& c, double te, double tc) const {
     const double qe = evaporatorHeat(te);
-    return qe * (1 + workRatio(e, te, tc)) - gc_ * (tc - tci_);
+    return qe * (1 + workRatio(e, c, te, tc)) - gc_ * (tc - tci_);
+  }
+  double excess(const r1234yf::SaturationLogs& e, double te, double tc) const {
+    return excess(e, r1234yf::saturationLogs(tc), te, tc);
   }
 
   struct Minimum {
