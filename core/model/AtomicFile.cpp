@@ -137,50 +137,47 @@ void writeFileDeferringSync(const std::string& path, std::string_view contents) 
   replaceFile(path, contents, false);
 }
 
-void syncFileSystem(const std::string& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+namespace {
+
+// syncfs(2) of the file system holding fd, or the injected failure; EINTR is
+// retried.
+int syncFileSystemOf(int fd) {
+  if (const int injected = injectedSyncError.load()) return injected;
+  while (::syncfs(fd) != 0)
+    if (errno != EINTR) return errno;
+  return 0;
+}
+
+// Opens `path` with `flags`, flushes it with `flush` (0 or an errno) and
+// closes it; a failure to open or to flush throws the message given for it
+// with the system's reason.
+void flushPath(const std::string& path, int flags, int (*flush)(int fd), const char* cannotOpen,
+               const char* flushFailed) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
   if (fd < 0) {
     const int e = errno;
-    throw InputError(
-        Diagnostic{folder, "", "cannot open the folder to flush its files to the disk: " + systemReason(e), fixFor(e)});
+    throw InputError(Diagnostic{path, "", std::string(cannotOpen) + ": " + systemReason(e), fixFor(e)});
   }
-  int e = injectedSyncError.load();
-  if (e == 0)
-    while (::syncfs(fd) != 0) {
-      if (errno == EINTR) continue;
-      e = errno;
-      break;
-    }
+  const int e = flush(fd);
   ::close(fd);
-  if (e != 0)
-    throw InputError(
-        Diagnostic{folder, "", "flushing the folder's files to the disk failed: " + systemReason(e), fixFor(e)});
+  if (e != 0) throw InputError(Diagnostic{path, "", std::string(flushFailed) + ": " + systemReason(e), fixFor(e)});
+}
+
+}  // namespace
+
+void syncFileSystem(const std::string& folder) {
+  flushPath(folder, O_RDONLY | O_DIRECTORY, syncFileSystemOf, "cannot open the folder to flush its files to the disk",
+            "flushing the folder's files to the disk failed");
 }
 
 void syncFolder(const std::string& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) {
-    const int e = errno;
-    throw InputError(
-        Diagnostic{folder, "", "cannot open the folder to flush it to the disk: " + systemReason(e), fixFor(e)});
-  }
-  const int e = syncDescriptor(fd);
-  ::close(fd);
-  if (e != 0)
-    throw InputError(Diagnostic{folder, "", "flushing the folder to the disk failed: " + systemReason(e), fixFor(e)});
+  flushPath(folder, O_RDONLY | O_DIRECTORY, syncDescriptor, "cannot open the folder to flush it to the disk",
+            "flushing the folder to the disk failed");
 }
 
 void syncFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    const int e = errno;
-    throw InputError(
-        Diagnostic{path, "", "cannot open the file to flush it to the disk: " + systemReason(e), fixFor(e)});
-  }
-  const int e = syncDescriptor(fd);
-  ::close(fd);
-  if (e != 0)
-    throw InputError(Diagnostic{path, "", "flushing the file to the disk failed: " + systemReason(e), fixFor(e)});
+  flushPath(path, O_RDONLY, syncDescriptor, "cannot open the file to flush it to the disk",
+            "flushing the file to the disk failed");
 }
 
 void failSyncsForTest(int errorNumber) {
