@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -489,9 +490,8 @@ void ProjectValidator::checkParameters() {
   check(ptr + "/vehicle", kVehicleFields, sp.vehicle);
   check(ptr + "/coolant", kCoolantFields, sp.coolant);
   check(ptr + "/lines", kLineFields, sp.lines);
-  if (sp.lines.cells < kMinLineCells || sp.lines.cells > kMaxLineCells)
-    report(ptr + "/lines/cells", "\"cells\" = " + std::to_string(sp.lines.cells) + " is out of range",
-           "use a whole number between " + std::to_string(kMinLineCells) + " and " + std::to_string(kMaxLineCells));
+  checkCount(ptr + "/lines", "cells", sp.lines.cells, kMinLineCells, kMaxLineCells,
+             "use a whole number between " + std::to_string(kMinLineCells) + " and " + std::to_string(kMaxLineCells));
   check(ptr + "/losses", kLossFields, sp.losses);
   check(ptr + "/heat_pump", kHeatPumpFields, sp.heatPump);
   check(ptr + "/control", kControlFields, sp.control);
@@ -502,22 +502,24 @@ void ProjectValidator::checkParameters() {
   check(ptr + "/solver", kSolverFields, sp);
 }
 
+void ProjectValidator::checkCount(const std::string& pointer, const char* key, long long value, long long min,
+                                  long long max, const std::string& fix) {
+  if (value < min || value > max)
+    report(pointer + "/" + key, std::string("\"") + key + "\" = " + std::to_string(value) + " is out of range", fix);
+}
+
 void ProjectValidator::checkStudy() {
   const auto& s = project_.study;
   const std::string ptr = "/study";
-  if (s.sequences < 1 || s.sequences > kMaxSequences)
-    report(ptr + "/sequences", "\"sequences\" = " + std::to_string(s.sequences) + " is out of range",
-           "sample between 1 and " + std::to_string(kMaxSequences) + " sequences");
-  if (s.maxStates < 1)
-    report(ptr + "/max_states", "\"max_states\" = " + std::to_string(s.maxStates) + " is out of range",
-           "give the exhaustive search a budget of at least 1 state");
-  if (s.threads < 0 || s.threads > kMaxThreads)
-    report(ptr + "/threads", "\"threads\" = " + std::to_string(s.threads) + " is out of range",
-           "use 0 (all hardware threads) up to " + std::to_string(kMaxThreads));
-  if (s.screen < 0 || s.screen > kMaxSequences)
-    report(ptr + "/screen", "\"screen\" = " + std::to_string(s.screen) + " is out of range",
-           "keep between 1 and " + std::to_string(kMaxSequences) +
-               " architectures for the full scenario suite, or 0 for no screening");
+  checkCount(ptr, "sequences", s.sequences, 1, kMaxSequences,
+             "sample between 1 and " + std::to_string(kMaxSequences) + " sequences");
+  checkCount(ptr, "max_states", s.maxStates, 1, std::numeric_limits<long long>::max(),
+             "give the exhaustive search a budget of at least 1 state");
+  checkCount(ptr, "threads", s.threads, 0, kMaxThreads,
+             "use 0 (all hardware threads) up to " + std::to_string(kMaxThreads));
+  checkCount(ptr, "screen", s.screen, 0, kMaxSequences,
+             "keep between 1 and " + std::to_string(kMaxSequences) +
+                 " architectures for the full scenario suite, or 0 for no screening");
   for (const auto& f : kStudyFields) checkRange(ptr, f.key, s.*f.member, f.min, f.max);
 }
 
@@ -526,10 +528,9 @@ void ProjectValidator::checkStudy() {
 void ProjectValidator::checkUncertainty() {
   const auto& u = project_.uncertainty;
   const std::string ptr = "/uncertainty";
-  if (u.samples < 0 || u.samples > kMaxUncertaintySamples)
-    report(ptr + "/samples", "\"samples\" = " + std::to_string(u.samples) + " is out of range",
-           "draw between 1 and " + std::to_string(kMaxUncertaintySamples) +
-               " parameter samples for the robust front, or 0 for none");
+  checkCount(ptr, "samples", u.samples, 0, kMaxUncertaintySamples,
+             "draw between 1 and " + std::to_string(kMaxUncertaintySamples) +
+                 " parameter samples for the robust front, or 0 for none");
   for (const auto& f : kSpreadFields) {
     const double v = u.spreads.*f.member;
     const std::string p = ptr + "/spreads/" + f.key;
@@ -549,14 +550,11 @@ void ProjectValidator::checkUncertainty() {
 void ProjectValidator::checkTuning() {
   const TuningSettings& t = project_.tuning;
   const std::string ptr = "/tuning";
-  if (t.budget < 1 || t.budget > kMaxTuningBudget)
-    report(ptr + "/budget", "\"budget\" = " + std::to_string(t.budget) + " is out of range",
-           "allow between 1 and " + std::to_string(kMaxTuningBudget) +
-               " evaluations of the objective per architecture (the nominal one included)");
-  if (t.ranksBeyondFront < 0 || t.ranksBeyondFront > kMaxTuningRanks)
-    report(ptr + "/ranks_beyond_front",
-           "\"ranks_beyond_front\" = " + std::to_string(t.ranksBeyondFront) + " is out of range",
-           "tune the front and 0 to " + std::to_string(kMaxTuningRanks) + " ranks after it");
+  checkCount(ptr, "budget", t.budget, 1, kMaxTuningBudget,
+             "allow between 1 and " + std::to_string(kMaxTuningBudget) +
+                 " evaluations of the objective per architecture (the nominal one included)");
+  checkCount(ptr, "ranks_beyond_front", t.ranksBeyondFront, 0, kMaxTuningRanks,
+             "tune the front and 0 to " + std::to_string(kMaxTuningRanks) + " ranks after it");
   if (t.enabled && t.quantities.empty())
     report(ptr + "/quantities", "tuning is enabled but no quantity is declared",
            "declare at least one quantity, e.g. {\"quantity\": \"pump_head\", \"mode\": 1, \"pump\": \"LCC\", "

@@ -27,6 +27,10 @@ class ProjectValidator {
   // `why`, when given, follows the range in the fix.
   void checkRange(const std::string& pointer, const char* key, double value, double min, double max,
                   const char* why = nullptr);
+  // A whole-number setting at pointer/key outside [min, max] is reported as
+  // out of range with `fix`.
+  void checkCount(const std::string& pointer, const char* key, long long value, long long min, long long max,
+                  const std::string& fix);
 
   void checkComponents();
   void checkComponent(std::size_t index);
