@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   unpack(text, scratch());
   try {
-    const LoadedStudy loaded = readStudyDirectory(scratch().string(), {true, 1});
+    const LoadedStudy loaded = readStudyDirectory(scratch().string(), StudyDirectoryOptions{});
     for (const ArchitectureResult& a : loaded.study.architectures)
       for (const ScenarioResult& s : a.scenarios)
         for (const auto& row : s.series.rows)
